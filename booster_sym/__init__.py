@@ -17,9 +17,22 @@ T*(l_g*m + l_n*m_n)/(m*(I_n + l_g*l_n*m_n))
 
 __version__ = "0.1.0"
 
-from booster_sym.eliminate import equation_summary_A2  # noqa: E402
-from booster_sym.equations import equation_summary_A1  # noqa: E402
-from booster_sym.relating import relating_functions  # noqa: E402
-
 __all__ = ["__version__", "equation_summary_A1", "equation_summary_A2",
-           "relating_functions"]
+           "relating_functions", "Derivation", "BoosterModel"]
+
+_LAZY = {
+    "equation_summary_A1": "booster_sym.equations",
+    "equation_summary_A2": "booster_sym.eliminate",
+    "relating_functions": "booster_sym.relating",
+    "Derivation": "booster_sym.derivation",
+    "BoosterModel": "booster_sym.model",
+}
+
+
+def __getattr__(name: str):
+    """Import the public names on first use (the numeric path never loads sympy)."""
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'booster_sym' has no attribute {name!r}")

@@ -31,7 +31,6 @@ from dataclasses import dataclass
 
 from booster_sym.numeric import numeric_model
 from booster_sym.roots import count_modes
-from booster_sym.symbols import mode
 
 __all__ = ["ModeCase", "mode_case", "mode_cases", "TABLE_2"]
 
@@ -90,9 +89,8 @@ def mode_case(values: Mapping[str, float], i: int, form: str = "exact") -> ModeC
     """Classify mode ``i`` of a vehicle (value dict) into a Fig. 5 case."""
     n = count_modes(values)
     par = numeric_model(n, form).parameters(values)
-    M = mode(i)
-    phi, lam_rg = values[M.phi_g.name], values[M.lambda_rg.name]
-    lam_ig = values[M.lambda_ig.name]
+    phi, lam_rg = values[f"phi_g_{i}"], values[f"lambda_rg_{i}"]
+    lam_ig = values[f"lambda_ig_{i}"]
     slope = lam_rg / phi if phi != 0 else math.nan
     a_bar, wz_sq = float(par[f"a_bar_{i}"]), float(par[f"omega_z_sq_{i}"])
     notes = []
@@ -102,7 +100,7 @@ def mode_case(values: Mapping[str, float], i: int, form: str = "exact") -> ModeC
     elif not math.isfinite(wz_sq) or wz_sq <= 0:
         notes.append("no real tail-wags-dog frequency (l_i = 0 or omega_zi^2 < 0)")
     else:
-        ratio = values[M.omega.name] * math.sqrt(a_bar) / math.sqrt(wz_sq)
+        ratio = values[f"omega_{i}"] * math.sqrt(a_bar) / math.sqrt(wz_sq)
     if lam_rg == 0 or not math.isfinite(slope):
         notes.append("mode not seen by the rate gyro")
     if lam_rg != lam_ig:

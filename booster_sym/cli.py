@@ -5,7 +5,7 @@ Sub-commands
 ``derive --modes N [--check] [--json]``
     Regenerate Equation Summary A-2 and the Fig. 2 relating functions from
     A-1; ``--check`` compares them with the printed paper and fails on any
-    disagreement not recorded in ``derivations/errata.toml``.
+    disagreement not recorded in ``booster_sym/paper/errata.toml``.
 ``analyze [VEHICLE] [--model simplified|approximate] [--json] [--precision N]``
     Evaluate the Fig. 2 parameters, poles and zeros of a vehicle (default: the
     built-in example) and the successive root-locus steps of Summary 1.
@@ -21,6 +21,8 @@ Sub-commands
     Write the relating functions (zeros, poles, gain) for other tools.
 ``locus [VEHICLE] --out DIR``
     Write the Fig. 4-style plot of every locus step.
+``cache info|clear``
+    Where the compiled models are cached, what is there; empty the cache.
 
 Bad input gives one line on stderr and exit code 2.
 """
@@ -122,7 +124,21 @@ def build_parser() -> argparse.ArgumentParser:
                     help="directory for the PNG files (default ./locus)")
     lo.add_argument("--model", choices=("simplified", "approximate"),
                     default="simplified")
+    ca = sub.add_parser("cache", help="the disk cache of compiled models")
+    ca.add_argument("action", choices=("info", "clear"),
+                    help="info: directory and entries; clear: remove every entry")
     return parser
+
+
+def _cache(args: argparse.Namespace) -> int:
+    from booster_sym import cache
+
+    if args.action == "clear":
+        removed = cache.clear()
+        print(f"removed {removed} cache file(s) from {cache.cache_dir()}")
+    else:
+        print(cache.info().as_text())
+    return EXIT_OK
 
 
 def _emit(text: str) -> None:
@@ -327,6 +343,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _report(args)
         if args.command == "latex":
             return _latex(args)
+        if args.command == "cache":
+            return _cache(args)
         return _analyze(args)
     except (VehicleError, _InputError) as err:
         print(f"booster-sym: error: {err}", file=sys.stderr)

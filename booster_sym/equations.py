@@ -23,7 +23,7 @@ Tags
 ``via:<var>``       added by substituting the intermediate variable ``<var>``
 
 Corrections of the machine-read text that are used here (recorded in
-``derivations/errata.toml``): in A1-6 and A1-7 the printed ``[l]`` is the
+``booster_sym/paper/errata.toml``): in A1-6 and A1-7 the printed ``[l]`` is the
 digit 1; in A1-10 the printed ``[rho]`` is the Laplace operator ``p``.
 """
 

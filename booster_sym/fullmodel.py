@@ -15,8 +15,9 @@ its zeros the roots of the Rosenbrock system matrix
 (:func:`booster_sym.roots.matrix_polynomial_roots`), never from expanded
 determinants.
 
-The matrices are lambdified from the symbolic equations of
-:mod:`booster_sym.equations`; nothing is typed in twice.
+The matrices are generated from the symbolic equations of
+:mod:`booster_sym.equations` by :func:`booster_sym.derivation.full_source`
+and loaded from the disk cache; nothing is typed in twice.
 """
 
 from __future__ import annotations
@@ -26,38 +27,20 @@ from dataclasses import dataclass, field
 from functools import cache
 
 import numpy as np
-import sympy as sp
 
-from booster_sym.assumptions import ASSUMPTIONS, apply_assumptions, assumption
-from booster_sym.eliminate import eliminate
-from booster_sym.equations import booster_symbols, equation_summary_A1
+from booster_sym.compiled import ALL_ASSUMPTIONS, CompiledFull, full
 from booster_sym.roots import (
     Zeros,
     count_modes,
     matrix_polynomial_roots,
     reference_frequency,
 )
-from booster_sym.symbols import modes, p
 
 __all__ = ["FullModel", "full_model", "full_zeros_poles", "INPUTS", "OUTPUTS"]
 
 INPUTS = ("delta", "delta_a")
 OUTPUTS = ("delta_c2", "theta_dot_rg", "theta_dot_ig")
 """``delta_c2`` is the loop signal ``delta_c''``; the others are the gyro outputs."""
-
-
-def _coeff_matrices(expr_rows, variables):
-    """3 x N x M nested lists of p-coefficients (constant first)."""
-    out = [[[sp.Integer(0)] * len(variables) for _ in expr_rows] for _ in range(3)]
-    for r, row in enumerate(expr_rows):
-        for c, var in enumerate(variables):
-            e = sp.expand(row.get(var, 0))
-            poly = sp.Poly(e, p)
-            if poly.degree() > 2:
-                raise ValueError(f"coefficient of {var} has degree > 2 in p")
-            for k, coef in enumerate(reversed(poly.all_coeffs())):
-                out[k][r][c] = coef
-    return out
 
 
 @dataclass(frozen=True)
@@ -69,12 +52,15 @@ class FullModel:
     n_modes : int
     input : str
         ``"delta"`` or ``"delta_a"``.
+    output : str
     assumptions : tuple of str
         Assumptions applied (none: the unsimplified A-1).
     states : tuple of str
         Column order of ``M``.
     rows : tuple of str
         Equation labels, row order of ``M``.
+    arguments : tuple of str
+        Glossary names the matrices depend on.
     """
 
     n_modes: int
@@ -83,8 +69,22 @@ class FullModel:
     assumptions: tuple[str, ...]
     states: tuple[str, ...]
     rows: tuple[str, ...]
-    arguments: tuple[sp.Symbol, ...]
-    _R: object = field(repr=False)
+    arguments: tuple[str, ...]
+    _compiled: CompiledFull = field(repr=False)
+
+    def raw_matrices(self, values: Mapping[str, object]) -> np.ndarray:
+        """All Rosenbrock coefficients, shape ``(3, size, size) + batch shape``.
+
+        Values may be arrays (broadcast together); nothing is removed.
+        """
+        c = self._compiled
+        args = [np.asarray(values[a], dtype=float) for a in c.arguments]
+        shape = np.broadcast_shapes(*(np.shape(a) for a in args))
+        flat = c.matrices(*args)
+        out = np.empty((len(flat),) + shape)
+        for k, x in enumerate(flat):
+            out[k] = x
+        return out.reshape((3, c.size, c.size) + shape)
 
     def system_matrix(self, values: Mapping[str, float]) -> np.ndarray:
         """The Rosenbrock matrix coefficients, shape (3, N+1, N+1).
@@ -93,8 +93,7 @@ class FullModel:
         ``alpha`` enters no equation but A1-2 (no aerodynamics), ``alpha``
         and A1-2 are removed: ``alpha`` is then an output only.
         """
-        R = np.array(self._R(*[values[a.name] for a in self.arguments]),
-                     dtype=float)
+        R = self.raw_matrices(values)
         ia, ir = self.states.index("alpha"), self.rows.index("A1-2")
         col = np.abs(R[:, :, ia]).sum(axis=0)
         col[ir] = 0.0
@@ -125,7 +124,7 @@ class FullModel:
 @cache
 def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
                output: str = "delta_c2") -> FullModel:
-    """Compile Equation Summary A-1 for ``n`` modes.
+    """Compile Equation Summary A-1 for ``n`` modes (or load it from the cache).
 
     Parameters
     ----------
@@ -139,51 +138,22 @@ def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
     output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}
         The loop signal ``delta_c'' = theta_ig + (SR)_rd theta_dot_rg``
         (default) or one gyro output (A1-10).
+
+    Returns
+    -------
+    FullModel
     """
     if input not in INPUTS:
         raise ValueError(f"input must be one of {INPUTS}, got {input!r}")
     if output not in OUTPUTS:
         raise ValueError(f"output must be one of {OUTPUTS}, got {output!r}")
-    chosen = [assumption(a) for a in assumptions]
-    summary = apply_assumptions(eliminate(equation_summary_A1(n)), chosen)
-    s = booster_symbols()
-    ms = modes(n)
-    states = [s["a_z"], s["alpha"], s["theta"]] + [M.q for M in ms]
-    labels = ["A1-1", "A1-2", "A1-3"] + [f"A1-8_{M.i}" for M in ms]
-    u = s["delta"]
-    if input == "delta_a":
-        states.append(s["delta"])
-        labels.append("A1-9")
-        u = s["delta_a"]
-    rows = []
-    for lab in labels:
-        coeffs = summary[lab].coefficients()
-        rows.append({v: sp.cancel(coeffs.get(v, 0)) for v in states + [u]})
-    # output y = theta_ig + SR theta_dot_rg = theta_dot_ig/p + SR theta_dot_rg
-    SR = s["SR_rd"]
-    y: dict[sp.Symbol, sp.Expr] = {}
-    weights = {"delta_c2": (("ig", 1 / p), ("rg", SR)),
-               "theta_dot_rg": (("rg", 1),), "theta_dot_ig": (("ig", 1),)}[output]
-    for gyro, weight in weights:
-        eq = summary[f"A1-10.{gyro}"]
-        for t in eq.solved(s[f"theta_dot_{gyro}"]):
-            y[t.var] = y.get(t.var, 0) + sp.cancel(weight * t.coeff)
-    variables = states + [u]
-    M_rows = [{v: r.get(v, 0) for v in states} for r in rows]
-    for r_new, r in zip(M_rows, rows, strict=True):
-        r_new[u] = r.get(u, 0)  # the input column holds -b: residual form
-    out_row = {v: sp.cancel(y.get(v, 0)) for v in variables}
-    R = _coeff_matrices(M_rows + [out_row], variables)
-    free: set[sp.Symbol] = set()
-    for k in range(3):
-        for row in R[k]:
-            for e in row:
-                free |= sp.sympify(e).free_symbols
-    free.discard(p)
-    args = tuple(sorted(free, key=lambda x: x.name))
-    fn = sp.lambdify(args, R, modules="numpy", cse=True)
-    return FullModel(n, input, output, tuple(sorted(a.name for a in chosen)),
-                     tuple(v.name for v in states), tuple(labels), args, fn)
+    names = tuple(sorted(assumptions))
+    for a in names:
+        if a not in ALL_ASSUMPTIONS:
+            raise ValueError(f"unknown assumption {a!r}; choose from "
+                             f"{list(ALL_ASSUMPTIONS)}")
+    c = full(n, input, names, output)
+    return FullModel(n, input, output, names, c.states, c.rows, c.arguments, c)
 
 
 def full_zeros_poles(values: Mapping[str, float], input: str = "delta",
@@ -191,9 +161,4 @@ def full_zeros_poles(values: Mapping[str, float], input: str = "delta",
                      ) -> tuple[Zeros, Zeros]:
     """Zeros and poles of ``output/input`` of the (partly) unsimplified model."""
     n = count_modes(values)
-    names = tuple(sorted(assumptions))
-    valid = {a.name for a in ASSUMPTIONS}
-    for a in names:
-        if a not in valid:
-            raise ValueError(f"unknown assumption {a!r}; choose from {sorted(valid)}")
-    return full_model(n, input, names, output).zeros_poles(values)
+    return full_model(n, input, tuple(sorted(assumptions)), output).zeros_poles(values)

@@ -11,7 +11,7 @@ this module adds is layout:
 * long sides are broken between terms (or between the addends of a long
   bracketed coefficient, or the factors of a long product) onto continuation
   rows of an ``align`` environment;
-* the recorded errata of ``derivations/errata.toml`` are attached as
+* the recorded errata of ``booster_sym/paper/errata.toml`` are attached as
   footnotes to the items they concern.
 
 Every printed item is kept in a registry, :func:`emitted`, as
@@ -973,7 +973,8 @@ _INTRO = (
     r"the Fig.~2 relating parameters and functions read off A-2, and "
     r"Equation Summary~1 built from them. A term is written as the paper "
     r"writes it, [coefficient]~variable. Footnotes give the recorded "
-    r"disagreements with the printed report (\texttt{derivations/errata.toml})."
+    r"disagreements with the printed report "
+    r"(\texttt{booster\_sym/paper/errata.toml})."
 )
 
 

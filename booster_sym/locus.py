@@ -34,11 +34,10 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
+from booster_sym._assign import linear_assignment
 from booster_sym.numeric import numeric_model, quadratic_roots
 from booster_sym.roots import INFINITE, count_modes, reference_frequency, zeros
-from booster_sym.symbols import mode
 
 __all__ = ["Branch", "LocusStep", "successive_locus", "open_loop_zeros"]
 
@@ -122,8 +121,7 @@ def open_loop_zeros(values: Mapping[str, float], j: int, included: Sequence[int]
     """
     n = count_modes(values)
     par = _fig2(values, n, form)
-    M = mode(j)
-    lam_ig, lam_rg = values[M.lambda_ig.name], values[M.lambda_rg.name]
+    lam_ig, lam_rg = values[f"lambda_ig_{j}"], values[f"lambda_rg_{j}"]
     SR = values["SR_rd"]
     roots: list[complex] = [0j, 0j]
     paths = numeric_model(n, form).path_coefficients(values)
@@ -145,8 +143,7 @@ def open_loop_zeros(values: Mapping[str, float], j: int, included: Sequence[int]
 
 
 def _mode_poles(values, par, i):
-    M = mode(i)
-    om, ze = values[M.omega.name], values[M.zeta.name]
+    om, ze = values[f"omega_{i}"], values[f"zeta_{i}"]
     return quadratic_roots(2 * ze * om, par[f"a_bar_{i}"] * om**2)
 
 
@@ -178,12 +175,13 @@ def _match(prev: np.ndarray, new: np.ndarray, big: float) -> np.ndarray:
     cost = np.abs(key(prev)[:, None] - key(new)[None, :])
     both_inf = ~np.isfinite(prev)[:, None] & ~np.isfinite(new)[None, :]
     cost[both_inf] = 0.0
-    _, cols = linear_sum_assignment(cost)
+    _, cols = linear_assignment(cost)
     return new[cols]
 
 
 def _points(values, modes_, j, t, size, big, form):
-    z = zeros(values, modes_, {j: t}, form).values
+    # only the end point of a step is reported: refine there alone
+    z = zeros(values, modes_, {j: t}, form, refine=t >= 1.0).values
     z = z[np.abs(z) < big]
     out = np.full(size, np.inf + 0j)
     out[:len(z)] = z[:size]

@@ -1,8 +1,10 @@
-"""Numeric models lambdified from the symbolic relating functions.
+"""Numeric Fig. 2 models: the compiled relating functions, evaluated.
 
 Nothing numeric is typed in here: every formula is the sympy expression of
-:mod:`booster_sym.relating`, turned into a function by :func:`sympy.lambdify`
-(numpy for speed and broadcasting over arrays, mpmath for high precision).
+:mod:`booster_sym.relating`, compiled once by :mod:`booster_sym.derivation`
+into plain arithmetic and loaded from the disk cache
+(:func:`booster_sym.compiled.fig2`); it evaluates numpy arrays (broadcast)
+and mpmath numbers alike. This module imports neither sympy nor mpmath.
 """
 
 from __future__ import annotations
@@ -13,16 +15,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cache
 
-import mpmath
 import numpy as np
-import sympy as sp
 
-from booster_sym.relating import (
-    RelatingFunctions,
-    polynomial_coefficients,
-    relating_functions,
-)
-from booster_sym.symbols import mode, p
+from booster_sym.compiled import CompiledFig2, fig2
 
 __all__ = [
     "ModelWarning",
@@ -108,7 +103,10 @@ def _mode_names(n: int) -> list[str]:
 
 @dataclass(frozen=True)
 class NumericModel:
-    """Lambdified Fig. 2 parameters for ``n_modes`` modes.
+    """The compiled Fig. 2 model evaluated for ``n_modes`` modes.
+
+    The rigid body and every mode come from one compiled generic-mode
+    function (:func:`booster_sym.compiled.fig2`), vectorized over the modes.
 
     Attributes
     ----------
@@ -117,37 +115,77 @@ class NumericModel:
         ``"exact"`` or ``"approx"``.
     backend : str
         ``"numpy"`` or ``"mpmath"``.
-    arguments : tuple of sympy.Symbol
-        Argument order of the compiled functions.
     names : tuple of str
-        Parameter names, as :meth:`RelatingFunctions.parameters`.
+        Parameter names: ``S_theta, omega_z0_sq, I_E`` and per mode
+        ``a_bar_i, l_i, omega_z_sq_i, S_q_i``.
     """
 
     n_modes: int
     form: str
     backend: str
-    arguments: tuple[sp.Symbol, ...]
     names: tuple[str, ...]
-    _function: object = field(repr=False)
-    _nozzle: object = field(repr=False)
-    _paths: object = field(repr=False, default=None)
+    _compiled: CompiledFig2 = field(repr=False)
+
+    def _raw(self, values: Mapping[str, object]) -> tuple[dict, dict]:
+        """Rigid outputs (name -> value) and mode outputs (name -> per-mode)."""
+        c = self._compiled
+        n = self.n_modes
+        if self.backend == "mpmath":
+            import mpmath
+
+            b = [mpmath.mpf(values[k]) for k in c.booster_arguments]
+            rigid = dict(zip(c.rigid_outputs, c.rigid(*b), strict=True))
+            per = [c.mode(*b, *[mpmath.mpf(values[f"{k}_{i}"])
+                                for k in c.mode_arguments])
+                   for i in range(1, n + 1)]
+            modes = {k: [row[j] for row in per]
+                     for j, k in enumerate(c.mode_outputs)}
+            return rigid, modes
+        b = [np.asarray(values[k], dtype=float) for k in c.booster_arguments]
+        m = [np.asarray([values[f"{k}_{i}"] for i in range(1, n + 1)], dtype=float)
+             for k in c.mode_arguments]
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            r = c.rigid(*b)
+            shape = np.broadcast_shapes(*(np.shape(x) for x in b))
+            rigid = {k: np.broadcast_to(np.asarray(x, dtype=float), shape)[()]
+                     for k, x in zip(c.rigid_outputs, r, strict=True)}
+            mshape = np.broadcast_shapes(*(np.shape(x) for x in m),
+                                         *((1,) + s for s in map(np.shape, b)))
+            out = c.mode(*b, *m) if n else [np.zeros(mshape)] * len(c.mode_outputs)
+            modes = {k: np.broadcast_to(np.asarray(x, dtype=float), mshape)
+                     for k, x in zip(c.mode_outputs, out, strict=True)}
+        return rigid, modes
 
     def parameters(self, values: Mapping[str, object], dps: int = 50
                    ) -> dict[str, object]:
         """Evaluate every parameter at ``values`` (symbol name -> number/array).
 
-        With the numpy backend the values may be arrays (broadcast together);
-        with mpmath they are evaluated at ``dps`` decimal digits.
+        Parameters
+        ----------
+        values : mapping
+            Glossary name -> number (or array: with the numpy backend the
+            values broadcast together).
+        dps : int
+            Decimal digits of the mpmath backend.
+
+        Returns
+        -------
+        dict
+            :attr:`names` -> value.
         """
-        args = [values[a.name] for a in self.arguments]
         if self.backend == "mpmath":
+            import mpmath
+
             with mpmath.workdps(dps):
-                out = self._function(*[mpmath.mpf(a) for a in args])
+                rigid, modes = self._raw(values)
         else:
-            arrays = [np.asarray(a, dtype=float) for a in args]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                out = self._function(*arrays)
-        return dict(zip(self.names, out, strict=True))
+            rigid, modes = self._raw(values)
+        out = {k: rigid[k] for k in ("S_theta", "omega_z0_sq", "I_E")}
+        for i in range(1, self.n_modes + 1):
+            for key, name in (("a_bar", "a_bar"), ("l", "l"),
+                              ("omega_z_sq", "omega_z_sq"), ("S_q", "S_q")):
+                out[f"{name}_{i}"] = modes[key][i - 1]
+        return out
 
     def path_coefficients(self, values: Mapping[str, object]) -> dict[str, list]:
         """Polynomial coefficients (constant first) of the Fig. 2 paths.
@@ -158,20 +196,19 @@ class NumericModel:
         cases (``l_i = 0``: ``num[2] = 0``). With the mpmath backend the values
         are mpmath numbers at the working precision.
         """
-        args = [values[a.name] for a in self.arguments]
-        if self.backend == "mpmath":
-            args = [mpmath.mpf(a) for a in args]
-        flat = self._paths(*args)
-        out: dict[str, list] = {}
-        names = ["rigid"] + [f"mode_{i}" for i in range(1, self.n_modes + 1)]
-        for name, (num, den) in zip(names, flat, strict=True):
-            out[name] = [list(num), list(den)]
+        rigid, modes = self._raw(values)
+        out: dict[str, list] = {
+            "rigid": [[rigid["rigid_num0"], rigid["rigid_num1"], rigid["rigid_num2"]],
+                      [rigid["rigid_den0"]]]}
+        for i in range(1, self.n_modes + 1):
+            out[f"mode_{i}"] = [[modes[f"num{k}"][i - 1] for k in range(3)],
+                                [modes[f"den{k}"][i - 1] for k in range(3)]]
         return out
 
     def nozzle_denominator(self, values: Mapping[str, float]) -> list[float]:
         """Coefficients (constant first) of the denominator of ``(PF)_n``."""
-        return [float(c) for c in
-                self._nozzle(*[values[a.name] for a in self.arguments])]
+        rigid, _ = self._raw(values)
+        return [float(rigid[f"nozzle_den{k}"]) for k in range(3)]
 
     def evaluate(self, values: Mapping[str, float], model: str = "") -> Fig2Values:
         """Evaluate one vehicle into :class:`Fig2Values`.
@@ -184,11 +221,10 @@ class NumericModel:
         notes: list[str] = []
         out_modes = []
         for i in range(1, self.n_modes + 1):
-            M = mode(i)
-            omega, zeta = float(values[M.omega.name]), float(values[M.zeta.name])
+            omega, zeta = float(values[f"omega_{i}"]), float(values[f"zeta_{i}"])
             a_bar, l_i = par[f"a_bar_{i}"], par[f"l_{i}"]
-            scale = abs(values["l_n"] * values[M.phi_g.name]) + abs(
-                values["I_n"] / values["m_n"] * values[M.lambda_g.name])
+            scale = abs(values["l_n"] * values[f"phi_g_{i}"]) + abs(
+                values["I_n"] / values["m_n"] * values[f"lambda_g_{i}"])
             omega_z_sq: float | None = par[f"omega_z_sq_{i}"]
             if scale == 0 or abs(l_i) <= 1e-12 * scale:
                 omega_z_sq = None
@@ -208,18 +244,10 @@ class NumericModel:
                           par["I_E"], tuple(out_modes), nozzle, tuple(notes))
 
 
-def _arguments(rf: RelatingFunctions) -> tuple[sp.Symbol, ...]:
-    free: set[sp.Symbol] = set()
-    for e in list(rf.parameters().values()) + list(rf.functions().values()):
-        free |= e.free_symbols
-    free.discard(p)
-    return tuple(sorted(free, key=lambda s: s.name))
-
-
 @cache
 def numeric_model(n: int, form: str = "exact", backend: str = "numpy"
                   ) -> NumericModel:
-    """Compile the Fig. 2 parameters of ``n`` modes into a :class:`NumericModel`.
+    """The compiled Fig. 2 parameters of ``n`` modes as a :class:`NumericModel`.
 
     Parameters
     ----------
@@ -227,21 +255,14 @@ def numeric_model(n: int, form: str = "exact", backend: str = "numpy"
         Number of bending modes.
     form : {"exact", "approx"}
     backend : {"numpy", "mpmath"}
+
+    Returns
+    -------
+    NumericModel
     """
     if backend not in ("numpy", "mpmath"):
         raise ValueError(f"backend must be 'numpy' or 'mpmath', got {backend!r}")
-    rf = relating_functions(n, form)
-    params = rf.parameters()
+    if n < 0:
+        raise ValueError(f"number of modes must be >= 0, got {n}")
     names = tuple(["S_theta", "omega_z0_sq", "I_E"] + _mode_names(n))
-    exprs = [params[k] for k in names]
-    args = _arguments(rf)
-    fn = sp.lambdify(args, exprs, modules=backend, cse=True)
-    den = sp.fraction(sp.cancel(rf.PF_n))[1]
-    coeffs = polynomial_coefficients(den)
-    nozzle = sp.lambdify(args, coeffs, modules="numpy")
-    paths = []
-    for e in [sp.cancel(p**2 * rf.RF_theta_bar)] + [M.RF for M in rf.modes]:
-        num, den = sp.fraction(sp.cancel(e))
-        paths.append([polynomial_coefficients(num), polynomial_coefficients(den)])
-    paths_fn = sp.lambdify(args, paths, modules=backend, cse=True)
-    return NumericModel(n, form, backend, args, names, fn, nozzle, paths_fn)
+    return NumericModel(n, form, backend, names, fig2(form))

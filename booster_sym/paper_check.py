@@ -1,9 +1,12 @@
 """Comparison of the regenerated results with the printed paper.
 
-The printed forms are transcribed by hand in ``derivations/printed_forms.py``
-(literally as printed, plus the transcriber's corrected reading); the errata
-are recorded in ``derivations/errata.toml``. :func:`check_against_paper`
-compares each regenerated expression or equation with its printed form:
+The printed forms are transcribed by hand in
+``booster_sym/paper/printed_forms.py`` (literally as printed, plus the
+transcriber's corrected reading); the errata are recorded in
+``booster_sym/paper/errata.toml`` (shown as a table in the repository's
+``derivations/ERRATA.md``, which is generated from it).
+:func:`check_against_paper` compares each regenerated expression or equation
+with its printed form:
 
 * ``agrees``       derived equals printed, and no erratum is recorded for it;
 * ``erratum``      derived differs from printed, an erratum records it, and the
@@ -39,6 +42,9 @@ __all__ = ["Erratum", "Comparison", "CheckReport", "load_errata", "derived_forms
 
 FAILING = ("UNRECORDED", "STALE", "MISMATCH")
 
+PAPER = "booster_sym.paper"
+"""The package that holds ``printed_forms.py`` and ``errata.toml``."""
+
 
 @dataclass(frozen=True)
 class Erratum:
@@ -66,8 +72,8 @@ class Erratum:
 
 @cache
 def load_errata() -> tuple[Erratum, ...]:
-    """The records of ``derivations/errata.toml``."""
-    text = resources.files("derivations").joinpath("errata.toml").read_text("utf-8")
+    """The records of ``booster_sym/paper/errata.toml``."""
+    text = resources.files(PAPER).joinpath("errata.toml").read_text("utf-8")
     data = tomllib.loads(text)
     out = []
     for rec in data.get("erratum", []):
@@ -76,7 +82,7 @@ def load_errata() -> tuple[Erratum, ...]:
         out.append(Erratum(**rec))
     ids = [e.id for e in out]
     if len(set(ids)) != len(ids):
-        raise ValueError("derivations/errata.toml: duplicate erratum id")
+        raise ValueError("booster_sym/paper/errata.toml: duplicate erratum id")
     return tuple(out)
 
 
@@ -278,7 +284,7 @@ def check_against_paper(n: int = 2) -> CheckReport:
     n : int
         Number of bending modes (per-mode items are checked for each mode).
     """
-    from derivations.printed_forms import forms
+    from booster_sym.paper.printed_forms import forms
 
     n = max(n, 1)  # the per-mode printed items need at least one mode
     printed = forms(n)

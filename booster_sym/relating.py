@@ -19,8 +19,8 @@ term for a booster whose mass and inertia dominate: substitute
 ``m -> m/epsilon``, ``I -> I/epsilon``, keep the leading power of
 ``epsilon`` and set ``epsilon = 1``. Small are then the nozzle-to-booster
 ratios ``m_n l_n/(m l_g)``, ``I_E/I`` and the thrust-to-stiffness ratio
-``T phi_gi lambda_gi/(m omega_i^2)`` (see ``derivations/errata.toml``, record
-``approx-forms``).
+``T phi_gi lambda_gi/(m omega_i^2)`` (see ``booster_sym/paper/errata.toml``,
+record ``approx-forms``).
 """
 
 from __future__ import annotations

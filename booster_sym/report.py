@@ -7,11 +7,8 @@ from __future__ import annotations
 
 import math
 
-import sympy as sp
-
-from booster_sym.eliminate import equation_summary_A2
+from booster_sym.model import BoosterModel
 from booster_sym.numeric import MODELS, Fig2Values, numeric_model
-from booster_sym.relating import relating_functions
 
 __all__ = ["derive_json", "derive_text", "analyze_json", "analyze_text",
            "evaluate_vehicle"]
@@ -24,6 +21,8 @@ def derive_json(n: int) -> dict:
     exact and approximate parameters); ``functions`` (relating functions);
     ``A2`` (label -> ``str()`` of the regenerated equation); ``history``.
     """
+    from booster_sym.eliminate import equation_summary_A2
+    from booster_sym.relating import relating_functions
     exact = relating_functions(n, "exact")
     approx = relating_functions(n, "approx")
     a2 = equation_summary_A2(n)
@@ -39,6 +38,10 @@ def derive_json(n: int) -> dict:
 
 def derive_text(n: int) -> str:
     """The derivation for ``n`` modes as readable text."""
+    import sympy as sp
+
+    from booster_sym.eliminate import equation_summary_A2
+    from booster_sym.relating import relating_functions
     exact = relating_functions(n, "exact")
     approx = relating_functions(n, "approx")
     a2 = equation_summary_A2(n)
@@ -62,6 +65,10 @@ def evaluate_vehicle(vehicle, model: str = "simplified") -> Fig2Values:
     ----------
     vehicle : Vehicle
     model : {"simplified", "approximate"}
+
+    Returns
+    -------
+    Fig2Values
     """
     if model not in MODELS:
         raise ValueError(f"model must be one of {sorted(MODELS)}, got {model!r}")
@@ -73,34 +80,40 @@ def _pair(z: complex) -> list[float]:
     return [float(z.real), float(z.imag)]
 
 
-def vehicle_zeros(vehicle, model: str = "simplified", precision: int | None = None):
-    """Zeros of ``(RF)_b[delta; delta_c'']`` (Rosenbrock pencil, or mpmath)."""
-    from booster_sym.roots import zeros, zeros_mpmath
-
-    if precision is not None:
-        return zeros_mpmath(vehicle.values(), precision, MODELS[model])
-    return zeros(vehicle.values(), form=MODELS[model])
+def _as_model(vehicle, level: str) -> BoosterModel:
+    if isinstance(vehicle, BoosterModel):
+        return vehicle
+    return BoosterModel(vehicle, level)
 
 
-def vehicle_steps(vehicle, model: str = "simplified"):
-    """The successive locus steps of Equation Summary 1."""
-    from booster_sym.locus import successive_locus
-
-    return successive_locus(vehicle.values(), form=MODELS[model])
+def _zeros(model: BoosterModel, precision: int | None):
+    return model.zeros_mpmath(precision) if precision is not None else model.zero_set()
 
 
 def analyze_json(vehicle, model: str = "simplified",
                  precision: int | None = None) -> dict:
-    """The ``analyze --json`` object of a vehicle."""
-    from booster_sym.cases import mode_cases
+    """The ``analyze --json`` object of a vehicle.
 
-    f = evaluate_vehicle(vehicle, model)
-    z = vehicle_zeros(vehicle, model, precision)
-    steps = vehicle_steps(vehicle, model) if vehicle.n_modes else []
-    cases = mode_cases(vehicle.values(), MODELS[model])
+    Parameters
+    ----------
+    vehicle : Vehicle or BoosterModel
+    model : {"simplified", "approximate"}
+        The level (ignored when a :class:`BoosterModel` is given).
+    precision : int, optional
+        Decimal digits of the mpmath zeros.
+
+    Returns
+    -------
+    dict
+    """
+    bm = _as_model(vehicle, model)
+    f = bm.fig2()
+    z = _zeros(bm, precision)
+    steps = bm.locus() if bm.n_modes else []
+    cases = bm.cases()
     return {
-        "vehicle": vehicle.name,
-        "model": model,
+        "vehicle": bm.name,
+        "model": bm.level,
         "I_E": f.I_E,
         "S_theta": f.S_theta,
         "omega_z0_sq": f.omega_z0_sq,
@@ -130,20 +143,31 @@ def _g(x: float | None) -> str:
 
 def analyze_text(vehicle, model: str = "simplified",
                  precision: int | None = None) -> str:
-    """The ``analyze`` table of a vehicle."""
-    f = evaluate_vehicle(vehicle, model)
-    zs = vehicle_zeros(vehicle, model, precision)
-    steps = vehicle_steps(vehicle, model) if vehicle.n_modes else []
+    """The ``analyze`` table of a vehicle (or :class:`BoosterModel`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle or BoosterModel
+    model : {"simplified", "approximate"}
+    precision : int, optional
+
+    Returns
+    -------
+    str
+    """
+    bm = _as_model(vehicle, model)
+    vehicle = bm.vehicle
+    f = bm.fig2()
+    zs = _zeros(bm, precision)
+    steps = bm.locus() if bm.n_modes else []
     wz0 = math.sqrt(f.omega_z0_sq) if f.omega_z0_sq > 0 else None
     lines = [f"Vehicle: {vehicle.name}   ({vehicle.path})",
-             f"Model:   {model}", "",
+             f"Model:   {bm.level}", "",
              f"  S_theta = S_b[delta; theta'']  = {f.S_theta:.6g} 1/s^2",
              f"  I_E                           = {f.I_E:.6g} kg m^2",
              f"  omega_z0^2                    = {f.omega_z0_sq:.6g} (rad/s)^2"
              f"   omega_z0 = {_g(wz0)} rad/s", ""]
-    from booster_sym.cases import mode_cases
-
-    cases = mode_cases(vehicle.values(), MODELS[model])
+    cases = bm.cases()
     head = (f"  {'mode':>4} {'omega':>9} {'a_bar':>10} {'resonance':>10} "
             f"{'omega_z':>9} {'l_i':>10} {'S_q':>11} {'case':>5}")
     lines += [head, "  " + "-" * (len(head) - 2)]
@@ -175,9 +199,9 @@ def analyze_text(vehicle, model: str = "simplified",
 
 def full_json(vehicle, input: str = "delta", output: str = "delta_c2") -> dict:
     """``analyze --model full --json``: poles and zeros of the unsimplified A-1."""
-    from booster_sym.fullmodel import full_zeros_poles
+    from booster_sym.fullmodel import full_model
 
-    z, P = full_zeros_poles(vehicle.values(), input, output=output)
+    z, P = full_model(vehicle.n_modes, input, (), output).zeros_poles(vehicle.values())
     return {"vehicle": vehicle.name, "model": "full", "input": input,
             "output": output,
             "poles": P.pairs(), "zeros": z.pairs(), "zeros_method": z.method,

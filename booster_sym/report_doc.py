@@ -94,12 +94,12 @@ def section_fig2(vehicle, ctx) -> str:
 
 def section_zeros(vehicle, ctx) -> str:
     """Poles and zeros of (RF)_b[delta; delta_c'']."""
-    from booster_sym.report import evaluate_vehicle, vehicle_zeros
+    from booster_sym.model import BoosterModel
 
-    f = evaluate_vehicle(vehicle, "simplified")
-    z = vehicle_zeros(vehicle)
+    model = BoosterModel(vehicle, "simplified")
+    z = model.zero_set()
     rows = [[_g(x), _g(abs(x), 5)] for x in z.values]
-    prow = [[_g(x), _g(abs(x), 5)] for x in f.poles]
+    prow = [[_g(x), _g(abs(x), 5)] for x in model.poles()]
     return [("h2", "3. Poles and zeros of (RF)_b[delta; delta_c'']"),
             ("p", "Zeros from the Rosenbrock pencil, refined; largest relative "
                   f"backward error {z.residuals.max(initial=0):.1e}."),

@@ -30,12 +30,10 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-import mpmath
 import numpy as np
 import scipy.linalg
 
 from booster_sym.numeric import numeric_model
-from booster_sym.symbols import mode
 
 __all__ = ["Zeros", "zeros", "zeros_companion", "zeros_mpmath", "rosenbrock",
            "reference_frequency", "count_modes", "matrix_polynomial_roots",
@@ -86,7 +84,7 @@ def count_modes(values: Mapping[str, float]) -> int:
 
 def reference_frequency(values: Mapping[str, float], n: int) -> float:
     """A frequency scale for the problem: geometric mean of the modes and 1/SR."""
-    freqs = [values[mode(i).omega.name] for i in range(1, n + 1)]
+    freqs = [values[f"omega_{i}"] for i in range(1, n + 1)]
     if values.get("SR_rd", 0) > 0:
         freqs.append(1.0 / values["SR_rd"])
     return float(np.exp(np.mean(np.log(freqs)))) if freqs else 1.0
@@ -162,9 +160,8 @@ def rosenbrock_raw(values: Mapping[str, float], modes: Sequence[int] | None = No
             R[k, col, col] = c
         for k, c in enumerate(num):
             R[k, col, size - 1] = -g * c
-        M = mode(i)
-        R[0, out, col] = -values[M.lambda_ig.name]
-        R[1, out, col] = -SR * values[M.lambda_rg.name]
+        R[0, out, col] = -values[f"lambda_ig_{i}"]
+        R[1, out, col] = -SR * values[f"lambda_rg_{i}"]
     return R
 
 
@@ -239,7 +236,8 @@ def _refine(system: _System, s: complex, steps: int = 8) -> tuple[complex, float
     return best, err
 
 
-def _pencil_zeros(system: _System) -> tuple[np.ndarray, np.ndarray, int]:
+def _pencil_zeros(system: _System, refine: bool = True
+                  ) -> tuple[np.ndarray, np.ndarray, int]:
     N = system.R0.shape[0]
     Z, Id = np.zeros((N, N)), np.eye(N)
     A = np.block([[Z, Id], [-system.R0, -system.R1]])
@@ -248,6 +246,8 @@ def _pencil_zeros(system: _System) -> tuple[np.ndarray, np.ndarray, int]:
     alpha, beta = ab[0], ab[1]
     finite = np.abs(beta) * INFINITE > np.abs(alpha)
     s = alpha[finite] / beta[finite]
+    if not refine:
+        return s.astype(complex), np.full(len(s), np.nan), int((~finite).sum())
     refined, errs = [], []
     for x in s:
         y, e = _refine(system, complex(x))
@@ -257,7 +257,8 @@ def _pencil_zeros(system: _System) -> tuple[np.ndarray, np.ndarray, int]:
 
 
 def zeros(values: Mapping[str, float], modes: Sequence[int] | None = None,
-          gains: Mapping[int, float] | None = None, form: str = "exact") -> Zeros:
+          gains: Mapping[int, float] | None = None, form: str = "exact",
+          refine: bool = True) -> Zeros:
     """Zeros of ``(RF)_b[delta; delta_c'']`` from the Rosenbrock pencil, refined.
 
     Parameters
@@ -268,6 +269,10 @@ def zeros(values: Mapping[str, float], modes: Sequence[int] | None = None,
         Modes included (default all); ``gains`` scales a mode's forcing.
     form : {"exact", "approx"}
         Relating functions of the simplified (A-2) or approximate model.
+    refine : bool
+        Newton refinement and backward errors (default); without, the bare
+        pencil eigenvalues and ``nan`` residuals (intermediate points of a
+        continuation).
 
     Returns
     -------
@@ -275,7 +280,7 @@ def zeros(values: Mapping[str, float], modes: Sequence[int] | None = None,
         ``residuals`` are ``sigma_min(R)/||R||`` of the equilibrated matrix.
     """
     system = rosenbrock(values, modes, gains, form)
-    s, errs, _ = _pencil_zeros(system)
+    s, errs, _ = _pencil_zeros(system, refine)
     z = s * system.omega_ref
     order = np.lexsort((z.real, np.round(z.imag, 12)))
     n = count_modes(values) if modes is None else len(modes)
@@ -287,9 +292,9 @@ def zeros(values: Mapping[str, float], modes: Sequence[int] | None = None,
 def _numerator_terms(values, lib, form="exact"):
     """Polynomials (constant first, dimensionless s = p/omega_ref) of N's paths."""
     n = count_modes(values)
-    backend = "mpmath" if lib is mpmath else "numpy"
+    backend = "numpy" if lib is np else "mpmath"
     paths = numeric_model(n, form, backend).path_coefficients(values)
-    w = lib.mpf(reference_frequency(values, n)) if lib is mpmath else \
+    w = lib.mpf(reference_frequency(values, n)) if lib is not np else \
         reference_frequency(values, n)
 
     def scaled(c):
@@ -303,9 +308,8 @@ def _numerator_terms(values, lib, form="exact"):
     modes_ = []
     for i in range(1, n + 1):
         num, den = paths[f"mode_{i}"]
-        M = mode(i)
         # p^2 sensed_i q_i/(S_theta delta) = s^2 num(s) sensed(s)/den(s), den(0) = 1
-        sensed = [values[M.lambda_ig.name], SR * values[M.lambda_rg.name] * w]
+        sensed = [values[f"lambda_ig_{i}"], SR * values[f"lambda_rg_{i}"] * w]
         num_s = [x * w * w / (den[0] * S_theta) for x in scaled(num)]
         modes_.append((num_s, [x / den[0] for x in scaled(den)], sensed))
     return rigid, [1, SR * w], modes_, w
@@ -423,6 +427,8 @@ def zeros_mpmath(values: Mapping[str, float], dps: int = 50,
     polished by Newton on the sum form at the same precision; ``residuals``
     are ``|F|`` relative to the rigid-body term.
     """
+    import mpmath
+
     with mpmath.workdps(dps):
         coeffs, w = _numerator(values, mpmath, form)
         big = max(abs(c) for c in coeffs)

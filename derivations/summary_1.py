@@ -31,8 +31,9 @@
 # `[ok] ...` is an assertion that held. Any failed assertion stops the script
 # with a non-zero exit code.
 #
-# Run it as `python -m derivations.summary_1 [--modes N]` (default 2 bending
-# modes), or open it as a notebook with jupytext (percent format). `--modes`
+# Run it from the repository root as `python -m derivations.summary_1
+# [--modes N]` or `python derivations/summary_1.py [--modes N]` (default 2
+# bending modes), or open it as a notebook with jupytext (percent format). `--modes`
 # sets the number of modes of the symbolic Steps 1-4 (and of the symbolic part
 # of Step 6); the example of Steps 5-6 has two modes, as in the paper.
 #
@@ -54,9 +55,11 @@ from __future__ import annotations
 import argparse
 import itertools
 import random
+import sys
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import replace
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import sympy as sp
@@ -77,8 +80,14 @@ from booster_sym.summary1 import (
 )
 from booster_sym.symbols import mode, p, symbol
 from booster_sym.vehicle import load_vehicle
-from derivations._steps import Checks, heading, parse_modes
-from derivations.errata_table import errata_by_section, live_status
+
+if not __package__:
+    # run as a file (`python derivations/summary_1.py`): `derivations` is not an
+    # installed package, so the repository root goes on the import path
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from derivations._steps import Checks, heading, parse_modes  # noqa: E402
+from derivations.errata_table import errata_by_section, live_status  # noqa: E402
 
 check = Checks("summary_1")
 """The claims checked so far, in order."""

@@ -22,15 +22,17 @@
 #
 # This script does exactly that, one step per cell, with the engine
 # (`booster_sym`), and compares every result with the hand transcription of the
-# printed forms (`derivations/printed_forms.py`). Each step prints what it shows
-# and asserts it; a line `[ok] ...` is an assertion that held. Any failed
+# printed forms (`booster_sym/paper/printed_forms.py`). Each step prints what it
+# shows and asserts it; a line `[ok] ...` is an assertion that held. Any failed
 # assertion stops the script with a non-zero exit code.
 #
-# Run it as `python -m derivations.summary_A2 [--modes N]` (default 2 bending
-# modes), or open it as a notebook with jupytext (percent format).
+# Run it from the repository root as `python -m derivations.summary_A2
+# [--modes N]` or `python derivations/summary_A2.py [--modes N]` (default 2
+# bending modes), or open it as a notebook with jupytext (percent format).
 #
 # The derivation from A-1 decides: where the print disagrees, the disagreement
-# is an erratum recorded in `derivations/errata.toml` (Step 6).
+# is an erratum recorded in `booster_sym/paper/errata.toml`, listed in
+# `derivations/ERRATA.md` (Step 6).
 
 # %%
 """From Equation Summary A-1 to A-2 and Fig. 2, step by step (runnable).
@@ -44,9 +46,11 @@ non-zero.
 from __future__ import annotations
 
 import argparse
+import sys
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
+from pathlib import Path
 
 import sympy as sp
 
@@ -65,6 +69,7 @@ from booster_sym.equations import (
     booster_symbols,
     equation_summary_A1,
 )
+from booster_sym.paper.printed_forms import forms
 from booster_sym.paper_check import (
     check_against_paper,
     same_equation,
@@ -72,9 +77,14 @@ from booster_sym.paper_check import (
 )
 from booster_sym.relating import relating_functions, transfer
 from booster_sym.symbols import epsilon, modes, p
-from derivations._steps import Checks, heading, parse_modes
-from derivations.errata_table import errata_by_section, live_status
-from derivations.printed_forms import forms
+
+if not __package__:
+    # run as a file (`python derivations/summary_A2.py`): `derivations` is not an
+    # installed package, so the repository root goes on the import path
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from derivations._steps import Checks, heading, parse_modes  # noqa: E402
+from derivations.errata_table import errata_by_section, live_status  # noqa: E402
 
 check = Checks("summary_A2")
 """The claims checked so far, in order."""
@@ -521,8 +531,8 @@ check(same_expression(EX.PF_n, transfer(A2, delta, S["delta_a"]))
 # %% [markdown]
 # ## Step 6 — errata of A-1, A-2 and Fig. 2
 #
-# The records of `derivations/errata.toml` in the sections for Equation Summary
-# A-1, A-2 and Fig. 2, each with what is printed and what the derivation gives,
+# The records of `booster_sym/paper/errata.toml` in the sections for Equation
+# Summary A-1, A-2 and Fig. 2, each with what is printed and what the derivation gives,
 # and the live status of its items (`check_against_paper`). Three of them are
 # also shown here from the derivation itself:
 #
