@@ -1,10 +1,15 @@
 """Benchmark: symbolic derivation and compilation time versus number of modes.
 
-Run ``python benchmarks/bench_derive.py`` (optionally ``--modes 1 2 5 10``);
-each n runs in a fresh interpreter so sympy's caches do not flatter later
-rows. Writes ``benchmarks/results/derive.md`` and prints the table.
+Run ``python benchmarks/bench_derive.py`` (optionally ``--modes 1 2 5 10``),
+or ``python -m benchmarks`` for every table; each n runs in a fresh
+interpreter so sympy's caches do not flatter later rows. Writes
+``benchmarks/results/derive.md`` and prints the table.
 
-Goal (issue 2): the derivation for n = 10 modes finishes in seconds.
+Columns: the n-mode derivation (A-1 -> A-2, then the Fig. 2 relating
+functions exact and approximate: the check route), the compiled generic-mode
+Fig. 2 model that serves every n (generated source, both forms: what a cold
+cache costs, independent of n), and the compiled full A-1 matrices for n
+modes.
 """
 
 from __future__ import annotations
@@ -23,19 +28,23 @@ import json, sys, time, tracemalloc
 n = int(sys.argv[1])
 tracemalloc.start()
 t0 = time.perf_counter()
-from booster_sym.eliminate import equation_summary_A2
-from booster_sym.relating import relating_functions
+from booster_sym.derivation import Derivation, fig2_source, full_source
 t1 = time.perf_counter()
-equation_summary_A2(n)
+d = Derivation(n)
+d.A2
 t2 = time.perf_counter()
-relating_functions(n, "exact"); relating_functions(n, "approx")
+d.relating; d.relating_form("approx")
 t3 = time.perf_counter()
-from booster_sym.numeric import numeric_model
-numeric_model(n, "exact")
+from booster_sym import relating
+relating._relating.cache_clear()
+t3b = time.perf_counter()
+fig2_source("exact"); fig2_source("approx")
 t4 = time.perf_counter()
+full_source(n)
+t5 = time.perf_counter()
 peak = tracemalloc.get_traced_memory()[1]
 print(json.dumps({"import": t1 - t0, "A2": t2 - t1, "fig2": t3 - t2,
-                  "lambdify": t4 - t3, "peak_MiB": peak / 2**20}))
+                  "generic": t4 - t3b, "full": t5 - t4, "peak_MiB": peak / 2**20}))
 """
 
 
@@ -54,13 +63,13 @@ def main(argv=None) -> int:
         print(f"n={n}: {r}", file=sys.stderr)
     lines = ["# Derivation benchmark", "",
              f"python {platform.python_version()}, {platform.machine()}; "
-             "each row a fresh interpreter; times in seconds.", "",
-             "| n modes | A-1 -> A-2 | Fig. 2 exact + approx | lambdify | total | "
+             "each row a fresh interpreter; wall times in seconds.", "",
+             "| n modes | A-1 -> A-2 | Fig. 2 exact + approx (n modes) | "
+             "compiled generic mode, both forms (any n) | compiled full A-1 | "
              "peak MiB |", "|---|---|---|---|---|---|"]
     for n, r in rows:
-        total = r["A2"] + r["fig2"] + r["lambdify"]
-        lines.append(f"| {n} | {r['A2']:.2f} | {r['fig2']:.2f} | {r['lambdify']:.2f}"
-                     f" | {total:.2f} | {r['peak_MiB']:.0f} |")
+        lines.append(f"| {n} | {r['A2']:.2f} | {r['fig2']:.2f} | {r['generic']:.2f}"
+                     f" | {r['full']:.2f} | {r['peak_MiB']:.0f} |")
     text = "\n".join(lines) + "\n"
     args.out.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(args.out, text)

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import hashlib
 import os
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from importlib import metadata
@@ -166,23 +165,15 @@ def store_source(path: Path, body: str) -> bool:
         False where the cache directory cannot be written (the model is then
         used from memory; nothing is left half-written).
     """
+    from booster_sym._io import atomic_write_text
+
     text = f"{_HEADER}{hashlib.sha256(body.encode('utf-8')).hexdigest()}\n{body}"
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.",
-                                   suffix=".tmp")
+        atomic_write_text(path, text)
     except OSError:
         return False
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-        return True
-    except OSError:
-        return False
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    return True
 
 
 @dataclass(frozen=True)

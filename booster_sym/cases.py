@@ -26,11 +26,9 @@ against the successive root locus in ``tests/test_locus.py``.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
 
-from booster_sym.numeric import numeric_model
-from booster_sym.roots import count_modes
+from booster_sym.roots import Model, as_model
 
 __all__ = ["ModeCase", "mode_case", "mode_cases", "TABLE_2"]
 
@@ -85,14 +83,30 @@ class ModeCase:
         return TABLE_2[self.case][1] if self.case else ""
 
 
-def mode_case(values: Mapping[str, float], i: int, form: str = "exact") -> ModeCase:
-    """Classify mode ``i`` of a vehicle (value dict) into a Fig. 5 case."""
-    n = count_modes(values)
-    par = numeric_model(n, form).parameters(values)
-    phi, lam_rg = values[f"phi_g_{i}"], values[f"lambda_rg_{i}"]
-    lam_ig = values[f"lambda_ig_{i}"]
+def mode_case(model: Model, i: int, form: str | None = None) -> ModeCase:
+    """Classify mode ``i`` of a vehicle into a Fig. 5 case.
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
+    i : int
+        Mode number (1-based).
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    ModeCase
+    """
+    m = as_model(model, form)
+    M = m.fig2(warn=False).modes[i - 1]
+    phi = float(m.mode_array("phi_g")[i - 1])
+    lam_rg = float(m.mode_array("lambda_rg")[i - 1])
+    lam_ig = float(m.mode_array("lambda_ig")[i - 1])
     slope = lam_rg / phi if phi != 0 else math.nan
-    a_bar, wz_sq = float(par[f"a_bar_{i}"]), float(par[f"omega_z_sq_{i}"])
+    a_bar = M.a_bar
+    wz_sq = M.omega_z_sq if M.omega_z_sq is not None else math.inf
     notes = []
     ratio = None
     if a_bar <= 0:
@@ -100,7 +114,7 @@ def mode_case(values: Mapping[str, float], i: int, form: str = "exact") -> ModeC
     elif not math.isfinite(wz_sq) or wz_sq <= 0:
         notes.append("no real tail-wags-dog frequency (l_i = 0 or omega_zi^2 < 0)")
     else:
-        ratio = values[f"omega_{i}"] * math.sqrt(a_bar) / math.sqrt(wz_sq)
+        ratio = M.resonance / math.sqrt(wz_sq)
     if lam_rg == 0 or not math.isfinite(slope):
         notes.append("mode not seen by the rate gyro")
     if lam_rg != lam_ig:
@@ -113,6 +127,18 @@ def mode_case(values: Mapping[str, float], i: int, form: str = "exact") -> ModeC
     return ModeCase(i, case, slope, ratio, "; ".join(notes))
 
 
-def mode_cases(values: Mapping[str, float], form: str = "exact") -> list[ModeCase]:
-    """The case of every mode."""
-    return [mode_case(values, i, form) for i in range(1, count_modes(values) + 1)]
+def mode_cases(model: Model, form: str | None = None) -> list[ModeCase]:
+    """The case of every mode.
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    list of ModeCase
+    """
+    m = as_model(model, form)
+    return [mode_case(m, i) for i in range(1, m.n_modes + 1)]

@@ -245,7 +245,7 @@ def _compare(args: argparse.Namespace) -> int:
     if args.plot:
         from booster_sym.plots import write_bode_levels
 
-        path = write_bode_levels(vehicle.values(), args.plot,
+        path = write_bode_levels(vehicle, args.plot,
                                  title=f"{vehicle.name}: model levels")
         print(f"booster-sym: wrote {path}", file=sys.stderr)
     _emit(text)
@@ -306,15 +306,13 @@ def _latex(args: argparse.Namespace) -> int:
 
 
 def _locus(args: argparse.Namespace) -> int:
-    from booster_sym.locus import successive_locus
-    from booster_sym.numeric import MODELS
+    from booster_sym.model import BoosterModel
     from booster_sym.plots import write_locus_plots
 
     vehicle = _vehicle(args.vehicle)
     if vehicle.n_modes == 0:
         raise _InputError("modes", f"{vehicle.path} has no bending modes to add")
-    steps = _with_warnings(lambda: successive_locus(vehicle.values(),
-                                                    form=MODELS[args.model]))
+    steps = _with_warnings(lambda: BoosterModel(vehicle, args.model).locus())
     for path in write_locus_plots(steps, args.out):
         print(path)
     return EXIT_OK

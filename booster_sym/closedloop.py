@@ -23,18 +23,13 @@ attitude loop has ``S_oc < 0`` here (``S_oc S_theta > 0``).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from booster_sym.roots import (
-    count_modes,
-    matrix_polynomial_roots,
-    reference_frequency,
-    rosenbrock_raw,
-    transfer,
-)
+from booster_sym.model import BoosterModel
+from booster_sym.roots import Model, as_model, matrix_polynomial_roots, rosenbrock_raw
 
 __all__ = ["Compensator", "closed_loop_poles", "open_loop", "margins",
            "second_order_low_pass"]
@@ -63,8 +58,8 @@ def second_order_low_pass(omega: float, zeta: float = 0.5) -> Compensator:
     return Compensator((1.0,), (1.0, 2 * zeta / omega, 1 / omega**2))
 
 
-def _actuator(values, actuator: str) -> tuple[float, ...]:
-    wn, zn = values["omega_n"], values["zeta_n"]
+def _actuator(model: BoosterModel, actuator: str) -> tuple[float, ...]:
+    wn, zn = model.constant("omega_n"), model.constant("zeta_n")
     if actuator == "nozzle":
         return (1.0, 2 * zn / wn, 1 / wn**2)
     if actuator == "lag":  # first order with the same low-frequency phase
@@ -72,42 +67,67 @@ def _actuator(values, actuator: str) -> tuple[float, ...]:
     raise ValueError(f"actuator must be 'nozzle' or 'lag', got {actuator!r}")
 
 
-def open_loop(values: Mapping[str, float], pv: complex, S_oc: float = 1.0,
+def open_loop(model: Model, pv: complex | np.ndarray, S_oc: float = 1.0,
               c2: Compensator | None = None, actuator: str = "nozzle",
-              form: str = "exact") -> complex:
-    """``(PF)_bcs`` at ``p = pv`` (evaluated path by path)."""
+              form: str | None = None) -> complex | np.ndarray:
+    """``(PF)_bcs`` at ``p = pv`` (a point or an array of points).
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
+    pv : complex or array_like
+    S_oc : float
+    c2 : Compensator, optional
+    actuator : {"nozzle", "lag"}
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    complex or numpy.ndarray
+    """
+    m = as_model(model, form)
     c2 = c2 or Compensator()
-    act = _actuator(values, actuator)
-    return complex(S_oc * c2(pv) / np.polyval(act[::-1], pv)
-                   * transfer(values, pv, form))
+    act = _actuator(m, actuator)
+    pv = np.asarray(pv, dtype=complex)
+    out = S_oc * c2(pv) / np.polyval(act[::-1], pv) * m(pv)
+    return complex(out) if out.ndim == 0 else out
 
 
-def closed_loop_poles(values: Mapping[str, float], S_oc: float,
+def closed_loop_poles(model: Model, S_oc: float,
                       c2: Compensator | None = None, actuator: str = "nozzle",
-                      form: str = "exact") -> np.ndarray:
+                      form: str | None = None) -> np.ndarray:
     """Characteristic roots of the closed booster control loop.
 
     Parameters
     ----------
-    values : mapping
-        Vehicle values.
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
     S_oc : float
         Orientation-loop sensitivity (the loop gain).
     c2 : Compensator, optional
         Forward compensation ``(PF)_c2``; default 1.
     actuator : {"nozzle", "lag"}
         Second-order nozzle-actuator (Fig. 2) or a first-order lag.
-    form : {"exact", "approx"}
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    numpy.ndarray
+        The characteristic roots, sorted by (imag, real).
     """
+    m = as_model(model, form)
     c2 = c2 or Compensator()
-    R = rosenbrock_raw(values, form=form)  # rows: booster paths, output row
+    R = rosenbrock_raw(m)  # rows: booster paths, output row
     N = R.shape[1]                          # columns: theta_bar, q_i, delta
     size = N + 2                            # + delta_c, + y (= delta_c'')
     M = np.zeros((3, size, size))
     M[:, :N - 1, :N] = R[:, :N - 1, :]      # booster dynamics
     M[:, N - 1, :N] = R[:, N - 1, :]        # output: c x + d delta ...
     M[0, N - 1, N + 1] = -1.0               # ... - y = 0
-    act = _actuator(values, actuator)       # (PF)_n^-1 delta - delta_c = 0
+    act = _actuator(m, actuator)            # (PF)_n^-1 delta - delta_c = 0
     for k, a in enumerate(act):
         M[k, N, N - 1] = a
     M[0, N, N] = -1.0
@@ -115,14 +135,13 @@ def closed_loop_poles(values: Mapping[str, float], S_oc: float,
         M[k, N + 1, N] = d
     for k, c in enumerate(c2.num):
         M[k, N + 1, N + 1] = S_oc * c
-    roots, _, _ = matrix_polynomial_roots(M, reference_frequency(
-        values, count_modes(values)))
+    roots, _, _ = matrix_polynomial_roots(M, m.reference_frequency())
     return roots
 
 
-def margins(values: Mapping[str, float], S_oc: float,
+def margins(model: Model, S_oc: float,
             c2: Compensator | None = None, actuator: str = "nozzle",
-            omega: Sequence[float] | None = None, form: str = "exact") -> dict:
+            omega: Sequence[float] | None = None, form: str | None = None) -> dict:
     """Gain and phase margins of the loop, from its frequency response.
 
     Uses :func:`control.stability_margins` on a frequency-response data model
@@ -137,17 +156,18 @@ def margins(values: Mapping[str, float], S_oc: float,
     """
     import control
 
-    n = count_modes(values)
+    m = as_model(model, form)
     if omega is None:
-        marks = [values[f"omega_{i}"] for i in range(1, n + 1)]
-        base = np.geomspace(0.05, 20 * max(marks + [values["omega_n"], 10.0]), 2000)
+        marks = [float(x) for x in m.mode_array("omega")]
+        top = max(marks + [m.constant("omega_n"), 10.0])
+        base = np.geomspace(0.05, 20 * top, 2000)
         dense = [np.linspace(0.9 * w, 1.1 * w, 400) for w in marks]
         omega = np.unique(np.concatenate([base, *dense]))
     w = np.asarray(omega, dtype=float)
-    h = np.array([open_loop(values, 1j * x, S_oc, c2, actuator, form) for x in w])
+    h = open_loop(m, 1j * w, S_oc, c2, actuator)
     frd = control.FrequencyResponseData(h, w)
     gm, pm, _, wpc, wgc, _ = control.stability_margins(frd, returnall=False)
-    poles = closed_loop_poles(values, S_oc, c2, actuator, form)
+    poles = closed_loop_poles(m, S_oc, c2, actuator)
     return {"gain_margin": float(gm), "phase_margin": float(pm),
             "omega_phase_crossover": float(wpc), "omega_gain_crossover": float(wgc),
             "stable": bool(np.all(poles.real < 0))}

@@ -1,40 +1,109 @@
-"""How much do the paper's simplifications cost? Model levels side by side.
+"""How much do the paper's simplifications cost? Models held against the full one.
 
-Levels: ``full`` (the unsimplified A-1), ``simplified`` (exact A-2, all three
-assumptions), ``approximate`` (the paper's ≈ forms), and each assumption
-alone applied to the full model. For each level the poles and zeros of
-``delta_c''/delta`` are matched to the full model's (minimum-cost
-assignment) and the relative error of each is reported, together with the
-largest gain and phase error of the frequency response in a band around each
-bending mode (``0.8 .. 1.25 x omega_i sqrt(a_bar_i)``).
+A comparison is a reference :class:`~booster_sym.model.BoosterModel` (normally
+the ``full`` level: the unsimplified A-1) and a list of models of the same
+vehicle at other levels: ``simplified`` (exact A-2, all three assumptions),
+``approximate`` (the paper's ≈ forms), or the full level with some of the
+assumptions applied (one alone shows what it costs; :func:`default_levels`
+gives the usual list). For each model the poles and zeros of
+``delta_c''/delta`` are matched to the reference's (minimum-cost assignment)
+and the relative error of each is reported, together with the largest gain and
+phase error of the frequency response in a band around each bending mode
+(``0.8 .. 1.25 x omega_i sqrt(a_bar_i)``, ``a_bar_i`` of the simplified level).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
-from booster_sym.fullmodel import full_model
-from booster_sym.numeric import numeric_model
-from booster_sym.roots import count_modes, transfer, zeros
+from booster_sym.model import BoosterModel
+from booster_sym.numeric import ModelWarning
 
-__all__ = ["LevelResult", "compare_levels", "match", "band_errors", "band_response",
-           "LEVELS",
+__all__ = ["LevelResult", "compare_levels", "default_levels", "match",
+           "band_errors", "band_response", "mode_resonances", "LEVELS", "ALONE",
            "compare_json", "compare_text"]
 
-LEVELS = ("simplified", "approximate", "aero", "thrust-coupling", "nozzle-coupling")
-"""Levels compared with the full model (an assumption's name: it alone)."""
+ALONE = ("aero", "thrust-coupling", "nozzle-coupling")
+"""The assumptions applied one at a time to the full model by :func:`default_levels`."""
+
+LEVELS = ("simplified", "approximate") + ALONE
+"""The keys of ``compare_json(...)["levels"]`` for :func:`default_levels`, in
+order (an assumption's name: the full model with it alone)."""
+
+
+def _as_model(source: Any, level: str = "full", stacklevel: int = 3
+              ) -> BoosterModel:
+    """A :class:`BoosterModel` of ``source`` (returned as is if it is one).
+
+    A :class:`~booster_sym.vehicle.Vehicle` gives a model at ``level``; a
+    plain values dict is still accepted, with a :class:`DeprecationWarning`.
+    """
+    if isinstance(source, BoosterModel):
+        if source.batch:
+            raise ValueError("compare takes one vehicle, not a batch: use "
+                             "model.row(k)")
+        return source
+    if isinstance(source, Mapping):
+        warnings.warn("passing a values dict is deprecated; pass a Vehicle or a "
+                      "BoosterModel", DeprecationWarning, stacklevel=stacklevel)
+        return BoosterModel.from_values(source, level)
+    return BoosterModel(source, level)
+
+
+def _full_of(source: Any) -> BoosterModel:
+    """The full-level model of ``source`` (a model of another level: its vehicle)."""
+    model = _as_model(source, stacklevel=4)
+    return model if model.level == "full" else model.with_level("full")
+
+
+def default_levels(source: Any) -> list[BoosterModel]:
+    """The models usually held against the full one.
+
+    Parameters
+    ----------
+    source : Vehicle or BoosterModel
+        The vehicle (a model of any level stands for its vehicle).
+
+    Returns
+    -------
+    list of BoosterModel
+        ``simplified``, ``approximate``, then the full level with each
+        assumption of :data:`ALONE` alone (input ``delta``); their labels are
+        ``"simplified"``, ``"approximate"``, ``"aero alone"``,
+        ``"thrust-coupling alone"``, ``"nozzle-coupling alone"``.
+    """
+    model = _as_model(source, stacklevel=3)
+    return [model.with_level("simplified"), model.with_level("approximate"),
+            *(model.with_level("full", assumptions=(a,)) for a in ALONE)]
 
 
 def match(ref: np.ndarray, other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Assign each root of ``other`` to one of ``ref`` (rectangular assignment).
 
-    Returns the matched pairs ``(ref_k, other_k)``; unmatched roots of the
-    longer list are left out.
+    Parameters
+    ----------
+    ref, other : array_like of complex
+        Two lists of roots, of any lengths.
+
+    Returns
+    -------
+    ref_k, other_k : numpy.ndarray
+        The matched pairs at minimum total distance; unmatched roots of the
+        longer list are left out.
+
+    Notes
+    -----
+    The problem is rectangular in general, so scipy's
+    :func:`~scipy.optimize.linear_sum_assignment` is used (imported here:
+    compare is not on the fast command-line path).
     """
+    from scipy.optimize import linear_sum_assignment
+
     ref, other = np.asarray(ref, complex), np.asarray(other, complex)
     if len(ref) == 0 or len(other) == 0:
         return np.array([], complex), np.array([], complex)
@@ -50,21 +119,47 @@ def _rel(a, b):
 
 @dataclass(frozen=True)
 class LevelResult:
-    """One level against the full model."""
+    """One model against the reference (full) model.
+
+    Attributes
+    ----------
+    level : str
+        The model's label (``"simplified"``, ``"aero alone"``, ...).
+    poles, zeros : numpy.ndarray
+        The model's poles and finite zeros.
+    pole_errors, zero_errors : numpy.ndarray
+        Relative error per matched reference pole / zero.
+    matched_poles, matched_zeros : numpy.ndarray
+        The reference poles / zeros that were matched.
+    band_gain_db, band_phase_deg : list of float
+        Per mode: largest gain (dB) and phase (deg) difference in the band.
+    mode_pole_errors : list of float
+        Per mode: relative error of the mode's upper pole.
+    model : BoosterModel or None
+        The model compared.
+    """
 
     level: str
     poles: np.ndarray
     zeros: np.ndarray
-    pole_errors: np.ndarray   # per matched full-model pole
-    zero_errors: np.ndarray   # per matched full-model zero
+    pole_errors: np.ndarray
+    zero_errors: np.ndarray
     matched_poles: np.ndarray
     matched_zeros: np.ndarray
-    band_gain_db: list[float]   # per mode
+    band_gain_db: list[float]
     band_phase_deg: list[float]
-    mode_pole_errors: list[float]  # per mode: the mode's pole pair vs full
+    mode_pole_errors: list[float]
+    model: BoosterModel | None = field(default=None, repr=False, compare=False)
 
     def as_dict(self) -> dict:
-        """JSON-ready form."""
+        """JSON-ready form.
+
+        Returns
+        -------
+        dict
+            ``poles``, ``zeros``, ``zero_errors``, ``max_zero_error``,
+            ``mode_pole_errors``, ``band_gain_db``, ``band_phase_deg``.
+        """
         def pairs(z):
             return [[float(x.real), float(x.imag)] for x in z]
 
@@ -79,115 +174,211 @@ class LevelResult:
                 "band_phase_deg": self.band_phase_deg}
 
 
-def _level_transfer(level: str, values):
-    n = count_modes(values)
-    if level == "simplified":
-        return lambda pv: transfer(values, pv, "exact")
-    if level == "approximate":
-        return lambda pv: transfer(values, pv, "approx")
-    fm = full_model(n, "delta", (level,) if level != "full" else ())
-    return lambda pv: fm.transfer(values, pv)
+def mode_resonances(model: BoosterModel) -> np.ndarray:
+    """Each mode's resonance ``omega_i sqrt(max(a_bar_i, 1e-12))``.
+
+    Parameters
+    ----------
+    model : BoosterModel
+        One vehicle at any level; ``a_bar_i`` is always the simplified level's.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n_modes,)``, rad/s.
+    """
+    with warnings.catch_warnings():  # degenerate cases are not the band's concern
+        warnings.simplefilter("ignore", ModelWarning)
+        f = model.with_level("simplified").fig2()
+    a_bar = np.array([M.a_bar for M in f.modes], dtype=float)
+    return model.mode_array("omega") * np.sqrt(np.maximum(a_bar, 1e-12))
 
 
-def band_response(values: Mapping[str, float], level: str, points: int = 40
+def band_response(model: BoosterModel, points: int = 40,
+                  resonances: Sequence[float] | np.ndarray | None = None
                   ) -> list[np.ndarray]:
-    """The level's response on the band ``0.8 .. 1.25 x`` each mode's resonance.
+    """The model's response on the band ``0.8 .. 1.25 x`` each mode's resonance.
 
     The grid is geometric with an even number of points, so it never lands
     exactly on the resonance (a pole on the axis when the damping is zero).
+
+    Parameters
+    ----------
+    model : BoosterModel
+        One vehicle at any level.
+    points : int
+        Points per band (even).
+    resonances : array_like, optional
+        The band centres, one per mode (default :func:`mode_resonances` of
+        ``model``); pass them to reuse one computation.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Per mode, the complex response on the band's grid.
     """
     if points % 2:
         raise ValueError("points must be even (the grid must avoid the resonance)")
-    n = count_modes(values)
-    par = numeric_model(n).parameters(values)
-    f = _level_transfer(level, values)
-    out = []
-    for i in range(1, n + 1):
-        res = values[f"omega_{i}"] * float(np.sqrt(max(par[f"a_bar_{i}"], 1e-12)))
-        w = np.geomspace(0.8 * res, 1.25 * res, points)
-        out.append(np.array([f(1j * x) for x in w]))
-    return out
+    centres = mode_resonances(model) if resonances is None else resonances
+    return [model.frequency_response(np.geomspace(0.8 * res, 1.25 * res, points))
+            for res in np.asarray(centres, dtype=float)]
 
 
-def band_errors(values: Mapping[str, float], level: str, points: int = 40,
-                full: list[np.ndarray] | None = None
+
+def band_errors(full: BoosterModel, model: BoosterModel, points: int = 40,
+                full_band: list[np.ndarray] | None = None,
+                resonances: Sequence[float] | np.ndarray | None = None
                 ) -> tuple[list[float], list[float]]:
-    """Largest gain (dB) and phase (deg) difference from the full model in a
-    band around each mode's resonance (see :func:`band_response`).
+    """Largest gain and phase difference of ``model`` from ``full`` near each mode.
 
-    ``full`` is the full model's :func:`band_response` on the same grid, when
-    the caller already has it.
+    Parameters
+    ----------
+    full : BoosterModel
+        The reference.
+    model : BoosterModel
+        The model compared (same vehicle).
+    points : int
+        Points per band (see :func:`band_response`).
+    full_band : list of numpy.ndarray, optional
+        ``band_response(full, points, resonances)``, when the caller has it.
+    resonances : array_like, optional
+        The band centres (default :func:`mode_resonances` of ``full``).
+
+    Returns
+    -------
+    gains_db, phases_deg : list of float
+        Per mode.
     """
-    full = band_response(values, "full", points) if full is None else full
+    centres = mode_resonances(full) if resonances is None else resonances
+    if full_band is None:
+        full_band = band_response(full, points, centres)
     gains, phases = [], []
-    for f, o in zip(full, band_response(values, level, points), strict=True):
+    for f, o in zip(full_band, band_response(model, points, centres), strict=True):
         ratio = o / f
         gains.append(float(np.max(np.abs(20 * np.log10(np.abs(ratio))))))
         phases.append(float(np.max(np.abs(np.degrees(np.angle(ratio))))))
     return gains, phases
 
 
-def _poles_simplified(values, form):
-    n = count_modes(values)
-    f = numeric_model(n, form).evaluate(values)
-    return np.array([0j, 0j] + [q for M in f.modes for q in M.poles])
+def compare_levels(full: Any, models: Sequence[BoosterModel] | None = None
+                   ) -> dict[str, LevelResult | dict]:
+    """Poles, zeros and band errors of every model against the full one.
 
-
-def compare_levels(values: Mapping[str, float]) -> dict[str, LevelResult | dict]:
-    """Poles, zeros and band errors of every level against the full model.
+    Parameters
+    ----------
+    full : BoosterModel or Vehicle
+        The reference, normally the ``full`` level (a Vehicle gives its full
+        model; a values dict is deprecated).
+    models : sequence of BoosterModel, optional
+        Models of the same vehicle (default :func:`default_levels`).
 
     Returns
     -------
     dict
-        ``{"full": {"poles", "zeros"}, level: LevelResult, ...}`` for the
-        levels in :data:`LEVELS`.
+        ``{"full": {"poles", "zeros"}, model.label: LevelResult, ...}`` in the
+        order of ``models``.
+
+    Raises
+    ------
+    ValueError
+        Two models with the same label, or one labelled ``"full"``, or a
+        model of another number of modes.
     """
-    n = count_modes(values)
-    zf, pf = full_model(n, "delta", ()).zeros_poles(values)
-    out: dict[str, LevelResult | dict] = {"full": {"poles": pf.values,
-                                                   "zeros": zf.values}}
-    full_band = band_response(values, "full")
-    upper = [M.poles[0] for M in numeric_model(n).evaluate(values).modes]
-    for level in LEVELS:
-        if level == "simplified":
-            z, P = zeros(values).values, _poles_simplified(values, "exact")
-        elif level == "approximate":
-            z, P = zeros(values, form="approx").values, _poles_simplified(
-                values, "approx")
-        else:
-            zz, pp = full_model(n, "delta", (level,)).zeros_poles(values)
-            z, P = zz.values, pp.values
-        mp_, op = match(pf.values, P)
-        mz, oz = match(zf.values, z)
-        g, ph = band_errors(values, level, full=full_band)
+    full = _as_model(full)
+    models = (default_levels(full) if models is None
+              else [_as_model(m) for m in models])
+    labels = [m.label for m in models]
+    for m in models:
+        if labels.count(m.label) > 1 or m.label == "full":
+            raise ValueError(f"compare_levels: model label {m.label!r} is not "
+                             "unique (or is the reference's 'full')")
+        if m.n_modes != full.n_modes:
+            raise ValueError(f"compare_levels: {m.label!r} has {m.n_modes} modes, "
+                             f"the reference {full.n_modes}")
+    pf, zf = full.poles(), full.zeros()
+    out: dict[str, LevelResult | dict] = {"full": {"poles": pf, "zeros": zf}}
+    centres = mode_resonances(full)
+    full_band = band_response(full, resonances=centres)
+    upper = [M.poles[0] for M in full.with_level("simplified").fig2().modes]
+    for model in models:
+        z, P = model.zeros(), model.poles()
+        mp_, op = match(pf, P)
+        mz, oz = match(zf, z)
+        g, ph = band_errors(full, model, full_band=full_band, resonances=centres)
         per_mode = []
-        for f in upper:  # each mode's upper pole: nearest level and full poles
+        for f in upper:  # each mode's upper pole: nearest model and full poles
             mine = P[np.argmin(np.abs(P - f))]
-            ref = pf.values[np.argmin(np.abs(pf.values - f))]
+            ref = pf[np.argmin(np.abs(pf - f))]
             per_mode.append(float(abs(mine - ref) / abs(ref)))
-        out[level] = LevelResult(level, P, z, _rel(mp_, op), _rel(mz, oz), mp_, mz,
-                                 g, ph, per_mode)
+        out[model.label] = LevelResult(model.label, P, z, _rel(mp_, op),
+                                       _rel(mz, oz), mp_, mz, g, ph, per_mode,
+                                       model)
     return out
 
 
-def compare_json(vehicle) -> dict:
-    """``booster-sym compare --json``."""
-    res = compare_levels(vehicle.values())
+def _json_key(result: LevelResult) -> str:
+    """The ``compare --json`` key: an assumption alone by its name (as before)."""
+    m = result.model
+    if m is not None and m.level == "full" and len(m.assumptions) == 1:
+        return m.assumptions[0]
+    return result.level
+
+
+def _json(name: str, res: Mapping[str, LevelResult | dict]) -> dict:
     full = res["full"]
-    return {"vehicle": vehicle.name,
+    return {"vehicle": name,
             "full": {"poles": [[float(x.real), float(x.imag)] for x in full["poles"]],
                      "zeros": [[float(x.real), float(x.imag)] for x in full["zeros"]]},
-            "levels": {k: v.as_dict() for k, v in res.items() if k != "full"}}
+            "levels": {_json_key(v): v.as_dict() for k, v in res.items()
+                       if k != "full"}}
 
 
-def compare_text(vehicle) -> str:
-    """``booster-sym compare``: a table per level."""
-    d = compare_json(vehicle)
-    lines = [f"Vehicle: {vehicle.name}: model levels against the full A-1", "",
+def compare_json(source: Any, models: Sequence[BoosterModel] | None = None
+                 ) -> dict:
+    """``booster-sym compare --json``.
+
+    Parameters
+    ----------
+    source : Vehicle or BoosterModel
+        The vehicle, or a model of it (the reference is its full level).
+    models : sequence of BoosterModel, optional
+        Default :func:`default_levels`.
+
+    Returns
+    -------
+    dict
+        ``vehicle`` (name), ``full`` (``poles``, ``zeros`` as ``[re, im]``)
+        and ``levels``: per model (an assumption alone under its name,
+        e.g. ``"aero"``) :meth:`LevelResult.as_dict`.
+    """
+    full = _full_of(source)
+    return _json(full.name, compare_levels(full, models))
+
+
+def compare_text(source: Any, models: Sequence[BoosterModel] | None = None
+                 ) -> str:
+    """``booster-sym compare``: a table per level.
+
+    Parameters
+    ----------
+    source : Vehicle or BoosterModel
+        As for :func:`compare_json`.
+    models : sequence of BoosterModel, optional
+        Default :func:`default_levels`.
+
+    Returns
+    -------
+    str
+    """
+    full = _full_of(source)
+    res = compare_levels(full, models)
+    lines = [f"Vehicle: {full.name}: model levels against the full A-1", "",
              f"  {'level':18s} {'max zero err':>12s} {'mode pole err':>26s} "
              f"{'band gain dB':>24s} {'band phase deg':>24s}"]
-    for k, v in d["levels"].items():
-        label = k if k in ("simplified", "approximate") else f"{k} alone"
+    for label, r in res.items():
+        if label == "full":
+            continue
+        v = r.as_dict()
         lines.append(
             f"  {label:18s} {v['max_zero_error']:12.2e} "
             f"{' '.join(f'{x:.1e}' for x in v['mode_pole_errors']):>26s} "

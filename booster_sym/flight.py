@@ -34,13 +34,12 @@ from pathlib import Path
 import numpy as np
 
 from booster_sym._io import atomic_write, atomic_write_text
-from booster_sym.compare import band_errors, band_response, match
-from booster_sym.fullmodel import full_model
+from booster_sym.compare import band_errors, band_response, match, mode_resonances
 from booster_sym.greensite import greensite_vehicle, load_profile
-from booster_sym.numeric import numeric_model
-from booster_sym.roots import transfer, zeros
+from booster_sym.model import BoosterModel
 
-__all__ = ["FlightRow", "sweep", "worst_cases", "findings_markdown", "main"]
+__all__ = ["FlightRow", "flight_models", "flight_row", "sweep", "worst_cases",
+           "findings_markdown", "write_outputs", "main"]
 
 
 @dataclass(frozen=True)
@@ -71,47 +70,95 @@ def _hf_zero_error(full: np.ndarray, other: np.ndarray, split: float) -> float:
     return float(rel[np.abs(a) >= split].max(initial=0.0))
 
 
-def _lf_gain_error(v, form: str) -> float:
-    w = np.geomspace(0.3, 3.0, 25)
-    fm = full_model(1, "delta", ())
-    full = np.array([fm.transfer(v, 1j * x) for x in w])
-    other = np.array([transfer(v, 1j * x, form) for x in w])
-    return float(np.max(np.abs(20 * np.log10(np.abs(other / full)))))
+LF_BAND = np.geomspace(0.3, 3.0, 25)
+"""The rigid-body band of the low-frequency gain error, rad/s."""
 
 
-def _row(t: float, Q: float) -> FlightRow:
-    v = greensite_vehicle(t).values()
-    n = 1
-    zf, pf = full_model(n, "delta", ()).zeros_poles(v)
-    par = numeric_model(n).parameters(v)
-    res = v["omega_1"] * float(np.sqrt(par["a_bar_1"]))
-    wz1 = float(np.sqrt(par["omega_z_sq_1"])) if par["omega_z_sq_1"] > 0 else 0.0
+def _lf_gain_error(full_lf: np.ndarray, model: BoosterModel) -> float:
+    other = model.frequency_response(LF_BAND)
+    return float(np.max(np.abs(20 * np.log10(np.abs(other / full_lf)))))
+
+
+def flight_models(t: float) -> dict[str, BoosterModel]:
+    """The three levels of Greensite's vehicle at flight time ``t``.
+
+    Parameters
+    ----------
+    t : float
+        Flight time, s.
+
+    Returns
+    -------
+    dict of str to BoosterModel
+        ``full``, ``simplified`` and ``approximate``.
+    """
+    full = BoosterModel(greensite_vehicle(t), "full")
+    return {"full": full, "simplified": full.with_level("simplified"),
+            "approximate": full.with_level("approximate")}
+
+
+def flight_row(models: dict[str, BoosterModel], t: float, Q: float) -> FlightRow:
+    """The errors of the simplified and approximate models against the full one.
+
+    Parameters
+    ----------
+    models : dict of str to BoosterModel
+        ``full``, ``simplified`` and ``approximate`` (:func:`flight_models`);
+        the first bending mode is the one measured.
+    t, Q : float
+        Flight time (s) and dynamic pressure (Pa), recorded in the row.
+
+    Returns
+    -------
+    FlightRow
+    """
+    full = models["full"]
+    zf, pf = full.zeros(), full.poles()  # once per vehicle
+    fig2 = {level: models[level].fig2() for level in ("simplified", "approximate")}
+    first = fig2["simplified"].modes[0]
+    omega_1 = float(full.mode_array("omega")[0])
+    centres = mode_resonances(full)
+    res = float(centres[0])
+    wz1 = float(np.sqrt(first.omega_z_sq)) if (first.omega_z_sq or 0) > 0 else 0.0
     out = {}
-    full_band = band_response(v, "full", points=30)
-    for level, form in (("simplified", "exact"), ("approximate", "approx")):
-        f = numeric_model(n, form).evaluate(v)
-        mine = f.modes[0].poles[0]
-        ref = pf.values[np.argmin(np.abs(pf.values - mine))]
+    full_band = band_response(full, points=30, resonances=centres)
+    full_lf = full.frequency_response(LF_BAND)
+    for level in ("simplified", "approximate"):
+        model = models[level]
+        mine = fig2[level].modes[0].poles[0]
+        ref = pf[np.argmin(np.abs(pf - mine))]
         out[f"pole_err_{level}"] = float(abs(mine - ref) / abs(ref))
-        out[f"hf_zero_err_{level}"] = _hf_zero_error(
-            zf.values, zeros(v, form=form).values, 0.5 * res)
-        out[f"lf_gain_db_{level}"] = _lf_gain_error(v, form)
-        g, ph = band_errors(v, level, points=30, full=full_band)
+        out[f"hf_zero_err_{level}"] = _hf_zero_error(zf, model.zeros(), 0.5 * res)
+        out[f"lf_gain_db_{level}"] = _lf_gain_error(full_lf, model)
+        g, ph = band_errors(full, model, points=30, full_band=full_band,
+                            resonances=centres)
         out[f"gain_db_{level}"], out[f"phase_deg_{level}"] = g[0], ph[0]
-    low = pf.values[np.abs(pf.values) < 0.5 * res]
+    low = pf[np.abs(pf) < 0.5 * res]
     rigid = float(np.abs(low).max(initial=0.0))
-    return FlightRow(t, Q, v["omega_1"], res, wz1, rigid_pole=rigid, **out)
+    return FlightRow(t, Q, omega_1, res, wz1, rigid_pole=rigid, **out)
 
 
 def sweep(times: Iterable[float] | None = None, progress: bool = False
           ) -> list[FlightRow]:
-    """Rows for the given flight times (default every second, 0 ... 150 s)."""
+    """Rows for the given flight times (default every second, 0 ... 150 s).
+
+    Parameters
+    ----------
+    times : iterable of float, optional
+        Flight times, s.
+    progress : bool
+        Print the progress on stderr.
+
+    Returns
+    -------
+    list of FlightRow
+    """
     prof = load_profile()
     times = list(times) if times is not None else list(range(0, 151))
     rows = []
     for k, t in enumerate(times):
         Q = float(np.interp(t, prof["t"], prof["Q"]))
-        rows.append(_row(float(t), Q))
+        rows.append(flight_row(flight_models(float(t)), float(t), Q))
         if progress:
             print(f"\rflight sweep: t = {t:5.1f} s ({k + 1}/{len(times)})",
                   end="", file=sys.stderr, flush=True)
@@ -128,7 +175,17 @@ METRICS = (("pole_err", "bending pole, relative"),
 
 
 def worst_cases(rows: Sequence[FlightRow]) -> list[dict]:
-    """For each metric and level, the worst value and the time it occurs."""
+    """For each metric and level, the worst value and the time it occurs.
+
+    Parameters
+    ----------
+    rows : sequence of FlightRow
+
+    Returns
+    -------
+    list of dict
+        ``metric``, ``level``, ``worst``, ``t`` and ``Q``.
+    """
     out = []
     for key, label in METRICS:
         for level in ("simplified", "approximate"):
@@ -140,7 +197,17 @@ def worst_cases(rows: Sequence[FlightRow]) -> list[dict]:
 
 
 def findings_markdown(rows: Sequence[FlightRow]) -> str:
-    """The findings note, with every number taken from ``rows``."""
+    """The findings note, with every number taken from ``rows``.
+
+    Parameters
+    ----------
+    rows : sequence of FlightRow
+
+    Returns
+    -------
+    str
+        Markdown.
+    """
     worst = worst_cases(rows)
     maxq = max(rows, key=lambda r: r.Q)
 
@@ -210,7 +277,21 @@ def findings_markdown(rows: Sequence[FlightRow]) -> str:
 
 def write_outputs(rows: Sequence[FlightRow], out_dir: Path,
                   note: Path | None = None) -> list[Path]:
-    """CSV, plot (if matplotlib is present) and the findings note."""
+    """CSV, plot (if matplotlib is present) and the findings note.
+
+    Parameters
+    ----------
+    rows : sequence of FlightRow
+    out_dir : Path
+        Directory of ``flight_sweep.csv`` and ``flight_errors.png``.
+    note : Path, optional
+        The findings note (default ``out_dir / "findings_simplifications.md"``).
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
     csv_path = out_dir / "flight_sweep.csv"
@@ -263,7 +344,18 @@ def write_outputs(rows: Sequence[FlightRow], out_dir: Path,
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m booster_sym.flight [--out DIR] [--step S]``."""
+    """``python -m booster_sym.flight [--out DIR] [--step S]``.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        Exit code: 0, or 2 for a bad ``--step``.
+    """
     ap = argparse.ArgumentParser(prog="python -m booster_sym.flight",
                                  description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("derivations"),

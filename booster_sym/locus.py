@@ -30,14 +30,14 @@ from the singularities in the usual way.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from booster_sym._assign import linear_assignment
-from booster_sym.numeric import numeric_model, quadratic_roots
-from booster_sym.roots import INFINITE, count_modes, reference_frequency, zeros
+from booster_sym.numeric import quadratic_roots
+from booster_sym.roots import INFINITE, Model, as_model, zeros
 
 __all__ = ["Branch", "LocusStep", "successive_locus", "open_loop_zeros"]
 
@@ -98,14 +98,20 @@ class LocusStep:
         return sum(1 for b in self.branches if b.end is None)
 
 
-def _fig2(values, n, form="exact"):
-    par = numeric_model(n, form).parameters(values)
-    return {k: float(v) for k, v in par.items()}
-
-
-def open_loop_zeros(values: Mapping[str, float], j: int, included: Sequence[int],
-                    form: str = "exact") -> tuple[np.ndarray, float, str]:
+def open_loop_zeros(model: Model, j: int, included: Sequence[int],
+                    form: str | None = None) -> tuple[np.ndarray, float, str]:
     """Roots of ``B_j`` and the gain ``K_j``.
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
+    j : int
+        The mode added.
+    included : sequence of int
+        The modes already included.
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
 
     Returns
     -------
@@ -119,32 +125,28 @@ def open_loop_zeros(values: Mapping[str, float], j: int, included: Sequence[int]
     note : str
         Which form was used.
     """
-    n = count_modes(values)
-    par = _fig2(values, n, form)
-    lam_ig, lam_rg = values[f"lambda_ig_{j}"], values[f"lambda_rg_{j}"]
-    SR = values["SR_rd"]
+    m = as_model(model, form)
+    f = m.fig2(warn=False)
+    lam_ig = float(m.mode_array("lambda_ig")[j - 1])
+    lam_rg = float(m.mode_array("lambda_rg")[j - 1])
+    SR = m.constant("SR_rd")
     roots: list[complex] = [0j, 0j]
-    paths = numeric_model(n, form).path_coefficients(values)
-    num = paths[f"mode_{j}"][0]
+    num = m.path_coefficients()[f"mode_{j}"][0]
     if num[2] != 0:  # N_j = num0 + num2 p^2 -> roots of 1 + p^2/omega_zj^2
         roots += list(quadratic_roots(0.0, num[0] / num[2]))
     note = "normalized"
+    S_q = f.modes[j - 1].S_q
     if lam_ig != 0:
-        K = -lam_ig * par[f"S_q_{j}"] / par["S_theta"]
+        K = -lam_ig * S_q / f.S_theta
         if SR * lam_rg != 0:
             roots.append(complex(-lam_ig / (SR * lam_rg)))
     else:
-        K = -lam_rg * par[f"S_q_{j}"] / par["S_theta"]
+        K = -lam_rg * S_q / f.S_theta
         roots.append(0j)
         note = "lambda_ig = 0: gyro factor (SR)_rd p, K = -lambda_rg S_q/S_theta"
     for i in included:
-        roots += list(_mode_poles(values, par, i))
+        roots += list(f.modes[i - 1].poles)
     return np.array(roots, dtype=complex), float(K), note
-
-
-def _mode_poles(values, par, i):
-    om, ze = values[f"omega_{i}"], values[f"zeta_{i}"]
-    return quadratic_roots(2 * ze * om, par[f"a_bar_{i}"] * om**2)
 
 
 def _monic_ratio(poles: np.ndarray, zeros_: np.ndarray) -> float:
@@ -175,34 +177,41 @@ def _match(prev: np.ndarray, new: np.ndarray, big: float) -> np.ndarray:
     cost = np.abs(key(prev)[:, None] - key(new)[None, :])
     both_inf = ~np.isfinite(prev)[:, None] & ~np.isfinite(new)[None, :]
     cost[both_inf] = 0.0
-    _, cols = linear_assignment(cost)
+    cols = np.argmin(cost, axis=1)
+    if len(np.unique(cols)) != len(cols):  # row minima not a permutation
+        _, cols = linear_assignment(cost)
+    # else: every row at its minimum, a lower bound of any assignment: optimal
     return new[cols]
 
 
-def _points(values, modes_, j, t, size, big, form):
+def _points(model, modes_, j, t, size, big, refine_all=False):
     # only the end point of a step is reported: refine there alone
-    z = zeros(values, modes_, {j: t}, form, refine=t >= 1.0).values
+    z = zeros(model, modes_, {j: t}, refine=refine_all or t >= 1.0).values
     z = z[np.abs(z) < big]
     out = np.full(size, np.inf + 0j)
     out[:len(z)] = z[:size]
     return out
 
 
-def successive_locus(values: Mapping[str, float], order: Sequence[int] | None = None,
-                     max_steps: int = 20000, form: str = "exact"
-                     ) -> list[LocusStep]:
+def successive_locus(model: Model, order: Sequence[int] | None = None,
+                     max_steps: int = 20000, form: str | None = None,
+                     refine_path: bool = False) -> list[LocusStep]:
     """Trace the successive root loci of Equation Summary 1 for a vehicle.
 
     Parameters
     ----------
-    values : mapping
-        Vehicle values (``Vehicle.values()``).
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
     order : sequence of int, optional
         Order in which the modes are added (default 1, 2, ..., n).
     max_steps : int
         Bound on continuation steps per locus.
-    form : {"exact", "approx"}
-        Relating functions of the simplified (A-2) or approximate model.
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+    refine_path : bool
+        Refine every continuation point by Newton (default: only each step's
+        end points, which are the reported zeros; the path points are bare
+        pencil eigenvalues, accurate to plotting precision).
 
     Returns
     -------
@@ -210,21 +219,22 @@ def successive_locus(values: Mapping[str, float], order: Sequence[int] | None = 
         One per added mode; the end points of the last are the zeros of
         ``(RF)_b[delta; delta_c'']``.
     """
-    n = count_modes(values)
+    m = as_model(model, form)
+    n = m.n_modes
     order = list(order) if order is not None else list(range(1, n + 1))
     if sorted(order) != list(range(1, n + 1)):
         raise ValueError(f"order must be a permutation of 1..{n}, got {order}")
-    w = reference_frequency(values, n)
+    w = m.reference_frequency()
     big = INFINITE * w
-    par = _fig2(values, n, form)
+    fig2 = m.fig2(warn=False)
     included: list[int] = []
-    prev = zeros(values, [], {}, form).values  # rigid body: -1/SR, +-j omega_z0
+    prev = zeros(m, [], {}).values  # rigid body: -1/SR, +-j omega_z0
     steps = []
     for j in order:
-        pole_j = np.array(_mode_poles(values, par, j), dtype=complex)
+        pole_j = np.array(fig2.modes[j - 1].poles, dtype=complex)
         start = np.concatenate([prev, pole_j])
         kinds = ["previous zero"] * len(prev) + [f"mode {j} pole"] * 2
-        bz, K, _ = open_loop_zeros(values, j, included, form)
+        bz, K, _ = open_loop_zeros(m, j, included)
         scale = max(float(np.abs(start[np.isfinite(start)]).max(initial=w)), w)
         common = np.array([a for a in start if np.isfinite(a) and
                            np.min(np.abs(bz - a), initial=np.inf) <= 1e-9 * scale],
@@ -239,8 +249,8 @@ def successive_locus(values: Mapping[str, float], order: Sequence[int] | None = 
             if t >= 1.0:
                 break
             t_new = min(1.0, t + dt)
-            cand = _match(current, _points(values, modes_, j, t_new, size, big, form),
-                          big)
+            cand = _match(current, _points(m, modes_, j, t_new, size, big,
+                                           refine_path), big)
             fin = np.isfinite(current)
             ok = True
             if fin.sum() > 1:

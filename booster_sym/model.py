@@ -37,15 +37,18 @@ import numpy as np
 
 from booster_sym.numeric import MODELS, Fig2Values, numeric_model
 
-__all__ = ["BoosterModel", "Fig2Arrays", "LEVELS", "INPUTS", "BOOSTER_KEYS",
-           "AERO_KEYS", "MODE_KEYS", "ASSUMPTIONS", "mode_key", "count_modes",
-           "quadratic_roots_array"]
+__all__ = ["BoosterModel", "Fig2Arrays", "LEVELS", "INPUTS", "OUTPUTS",
+           "BOOSTER_KEYS", "AERO_KEYS", "MODE_KEYS", "ASSUMPTIONS", "mode_key",
+           "count_modes", "quadratic_roots_array"]
 
 LEVELS = ("simplified", "approximate", "full")
 """The model levels, in order of fidelity (the one word for them everywhere)."""
 
 INPUTS = ("delta", "delta_a")
 """Inputs: the nozzle angle, or the actuator output (with the nozzle equation)."""
+
+OUTPUTS = ("delta_c2", "theta_dot_rg", "theta_dot_ig")
+"""Outputs of the full level: the loop signal ``delta_c''`` or a gyro output."""
 
 BOOSTER_KEYS = ("T", "m", "I", "l_g", "m_n", "l_n", "I_n", "omega_n", "zeta_n",
                 "SR_rd")
@@ -171,6 +174,9 @@ class BoosterModel:
         Full level only: assumptions applied to A-1 (``"aero"``,
         ``"thrust-coupling"``, ``"nozzle-coupling"``); default none, the
         unsimplified model. One assumption alone shows what it costs.
+    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}
+        Full level only: the loop signal ``delta_c''`` (default) or one gyro
+        output.
 
     See Also
     --------
@@ -187,8 +193,9 @@ class BoosterModel:
     """
 
     def __init__(self, vehicle: Any, level: str = "simplified",
-                 input: str = "delta", assumptions: Iterable[str] = ()) -> None:
-        self._setup(level, input, assumptions)
+                 input: str = "delta", assumptions: Iterable[str] = (),
+                 output: str = "delta_c2") -> None:
+        self._setup(level, input, assumptions, output)
         self.vehicle = vehicle
         self.name = getattr(vehicle, "name", "")
         self.n_modes = int(vehicle.n_modes)
@@ -196,8 +203,14 @@ class BoosterModel:
         self.batch = False
         self.size = 1
 
-    def _setup(self, level: str, input: str, assumptions: Iterable[str]) -> None:
+    def _setup(self, level: str, input: str, assumptions: Iterable[str],
+               output: str = "delta_c2") -> None:
         self.level = _level(level)
+        if output not in OUTPUTS:
+            raise ValueError(f"output must be one of {OUTPUTS}, got {output!r}")
+        if output != "delta_c2" and level != "full":
+            raise ValueError(f"output {output!r} needs the full model level")
+        self.output = output
         if input not in INPUTS:
             raise ValueError(f"input must be one of {INPUTS}, got {input!r}")
         if input != "delta" and level != "full":
@@ -245,7 +258,8 @@ class BoosterModel:
         return self
 
     def with_level(self, level: str, input: str = "delta",
-                   assumptions: Iterable[str] = ()) -> BoosterModel:
+                   assumptions: Iterable[str] = (), output: str = "delta_c2"
+                   ) -> BoosterModel:
         """The same vehicle(s) at another level.
 
         Parameters
@@ -258,7 +272,7 @@ class BoosterModel:
         BoosterModel
         """
         out = BoosterModel.__new__(BoosterModel)
-        out._setup(level, input, assumptions)
+        out._setup(level, input, assumptions, output)
         out.vehicle, out.name, out.n_modes = self.vehicle, self.name, self.n_modes
         out._values, out.batch, out.size = self._values, self.batch, self.size
         return out
@@ -356,6 +370,7 @@ class BoosterModel:
         what = f"{self.size} vehicles" if self.batch else repr(self.name)
         return (f"BoosterModel({what}, n_modes={self.n_modes}, level={self.level!r}"
                 + (f", input={self.input!r}" if self.input != "delta" else "")
+                + (f", output={self.output!r}" if self.output != "delta_c2" else "")
                 + (f", assumptions={self.assumptions!r}" if self.assumptions else "")
                 + ")")
 
@@ -411,6 +426,47 @@ class BoosterModel:
             return np.zeros((self.size, 0) if self.batch else (0,))
         return np.stack(cols, axis=-1)
 
+    def path_coefficients(self, backend: str = "numpy") -> dict[str, list]:
+        """The Fig. 2 path polynomials (one vehicle), constant first.
+
+        Parameters
+        ----------
+        backend : {"numpy", "mpmath"}
+            mpmath evaluates at the caller's working precision.
+
+        Returns
+        -------
+        dict
+            ``{"rigid": [num, den], "mode_i": [num, den]}``, as
+            :meth:`booster_sym.numeric.NumericModel.path_coefficients`.
+        """
+        self._simplified_only("path_coefficients()")
+        if backend == "numpy" and not self.batch:
+            return self._paths
+        return numeric_model(self.n_modes, self.form, backend).path_coefficients(
+            self._values)
+
+    @cached_property
+    def _paths(self) -> dict[str, list]:
+        return numeric_model(self.n_modes, self.form).path_coefficients(self._values)
+
+    def reference_frequency(self) -> float | np.ndarray:
+        """The problem's frequency scale: geometric mean of the modes and 1/(SR)_rd.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            rad/s; 1 where there is neither a mode nor a rate gyro.
+        """
+        om = self.mode_array("omega")
+        SR = np.asarray(self._values["SR_rd"], dtype=float)
+        with np.errstate(divide="ignore"):
+            logs = np.log(om).sum(axis=-1) + np.where(
+                SR > 0, -np.log(np.where(SR > 0, SR, 1.0)), 0.0)
+        count = self.n_modes + (SR > 0)
+        w = np.where(count > 0, np.exp(logs / np.maximum(count, 1)), 1.0)
+        return float(w) if np.ndim(w) == 0 else w
+
     def _simplified_only(self, what: str) -> None:
         if self.level == "full":
             raise ValueError(f"{what} is defined for the simplified and approximate "
@@ -434,7 +490,7 @@ class BoosterModel:
         if not self.batch:
             return self
         out = BoosterModel.__new__(BoosterModel)
-        out._setup(self.level, self.input, self.assumptions)
+        out._setup(self.level, self.input, self.assumptions, self.output)
         out.vehicle = None
         out.name = f"{self.name}[{k}]"
         out.n_modes = self.n_modes
@@ -449,8 +505,14 @@ class BoosterModel:
     def _numeric(self):
         return numeric_model(self.n_modes, self.form)
 
-    def fig2(self) -> Fig2Values | Fig2Arrays:
+    def fig2(self, warn: bool = True) -> Fig2Values | Fig2Arrays:
         """The Fig. 2 parameters.
+
+        Parameters
+        ----------
+        warn : bool
+            One vehicle: issue the degenerate-case :class:`ModelWarning` s
+            (``l_i = 0``, ``a_bar_i <= 0``); they are in ``warnings`` either way.
 
         Returns
         -------
@@ -460,6 +522,8 @@ class BoosterModel:
         """
         self._simplified_only("fig2()")
         if not self.batch:
+            if not warn:
+                return self._fig2_single
             return self._numeric.evaluate(self._values, self.level)
         return self._fig2_arrays
 
@@ -519,7 +583,7 @@ class BoosterModel:
     def _full_roots(self):
         from booster_sym.fullmodel import full_model
 
-        fm = full_model(self.n_modes, self.input, self.assumptions)
+        fm = full_model(self.n_modes, self.input, self.assumptions, self.output)
         return fm.zeros_poles(self._values)
 
     @cached_property
@@ -583,6 +647,19 @@ class BoosterModel:
         self._single_only("zero_set()")
         return self._zeros_single
 
+    def pole_set(self):
+        """The full level's poles with their backward errors (one vehicle).
+
+        Returns
+        -------
+        booster_sym.roots.Zeros
+        """
+        self._single_only("pole_set()")
+        if self.level != "full":
+            raise ValueError("pole_set() is for the full level; the simplified "
+                             "levels' poles are closed form (poles())")
+        return self._full_roots[1]
+
     def zeros_mpmath(self, dps: int):
         """The zeros at ``dps`` decimal digits (mpmath; the ``--precision`` path).
 
@@ -620,11 +697,7 @@ class BoosterModel:
         N, n = self.size, self.n_modes
         v = self._values
         SR = np.broadcast_to(np.asarray(v["SR_rd"], dtype=float), (N,))
-        om = self.mode_array("omega").reshape(N, n)
-        logs = np.log(om).sum(axis=1) + np.where(SR > 0, -np.log(np.where(
-            SR > 0, SR, 1.0)), 0.0)
-        count = n + (SR > 0)
-        w = np.where(count > 0, np.exp(logs / np.maximum(count, 1)), 1.0)
+        w = np.broadcast_to(np.asarray(self.reference_frequency()), (N,))
         wk = np.stack([np.ones(N), w, w * w], axis=-1)  # (N, 3)
 
         def b(x):
@@ -655,13 +728,15 @@ class BoosterModel:
     # ------------------------------------------------------------------
     # per-vehicle analyses
 
-    def locus(self, order=None) -> list:
+    def locus(self, order=None, refine_path: bool = False) -> list:
         """The successive root-locus factorization of Equation Summary 1.
 
         Parameters
         ----------
         order : sequence of int, optional
             Order in which the modes are added (default 1..n).
+        refine_path : bool
+            Refine every continuation point, not only each step's end points.
 
         Returns
         -------
@@ -671,7 +746,7 @@ class BoosterModel:
         self._simplified_only("locus()")
         from booster_sym.locus import successive_locus
 
-        return successive_locus(self._values, order, form=self.form)
+        return successive_locus(self, order, refine_path=refine_path)
 
     def cases(self) -> list:
         """The Fig. 5 case of every mode.
@@ -711,8 +786,8 @@ class BoosterModel:
         if self.level == "full":
             from booster_sym.fullmodel import full_model
 
-            return full_model(self.n_modes, self.input,
-                              self.assumptions).system_matrix(self._values)
+            return full_model(self.n_modes, self.input, self.assumptions,
+                              self.output).system_matrix(self._values)
         from booster_sym.roots import rosenbrock_raw
 
         return rosenbrock_raw(self._values, form=self.form)

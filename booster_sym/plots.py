@@ -1,9 +1,10 @@
-"""Figures in the style of the paper: Fig. 4 root-locus steps.
+"""Figures in the style of the paper: Fig. 4 root-locus steps, Bode plots of levels.
 
 Plotting is kept apart from computing: every function takes results of
-:mod:`booster_sym.locus` and writes files. matplotlib is an optional
-dependency (``pip install booster-sym[plot]``); the Agg backend is used, so no
-display is needed.
+:mod:`booster_sym.locus` or :class:`booster_sym.model.BoosterModel` objects
+and writes files. matplotlib is an optional dependency (``pip install
+booster-sym[plot]``), imported only when a figure is drawn; the Agg backend is
+used, so no display is needed.
 """
 
 from __future__ import annotations
@@ -22,7 +23,13 @@ __all__ = ["plot_locus_step", "write_locus_plots", "require_matplotlib",
 
 
 def require_matplotlib():
-    """Import matplotlib with the Agg backend, or raise a clear ImportError."""
+    """Import matplotlib with the Agg backend, or raise a clear ImportError.
+
+    Returns
+    -------
+    module
+        ``matplotlib.pyplot``.
+    """
     try:
         import matplotlib
     except ImportError as err:  # pragma: no cover - depends on the install
@@ -56,6 +63,18 @@ def plot_locus_step(step: LocusStep, ax=None, title: str | None = None):
 
     The real axis is drawn on a symmetric-log scale so that lightly damped
     roots near the imaginary axis and real roots far from it are both visible.
+
+    Parameters
+    ----------
+    step : LocusStep
+        One step of :meth:`booster_sym.model.BoosterModel.locus`.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (default a new figure).
+    title : str, optional
+
+    Returns
+    -------
+    matplotlib.axes.Axes
     """
     plt = require_matplotlib()
     if ax is None:
@@ -108,6 +127,17 @@ def write_locus_plots(steps: Sequence[LocusStep], out_dir: str | os.PathLike,
 
     Files are written to a temporary name and renamed, so a failure leaves no
     half-written file.
+
+    Parameters
+    ----------
+    steps : sequence of LocusStep
+    out_dir : str or os.PathLike
+    stem : str
+        File name stem.
+
+    Returns
+    -------
+    list of Path
     """
     plt = require_matplotlib()
     out = Path(out_dir)
@@ -127,30 +157,62 @@ def write_locus_plots(steps: Sequence[LocusStep], out_dir: str | os.PathLike,
     return written
 
 
-def write_bode_levels(values, path: str | os.PathLike,
-                      levels: Sequence[str] = ("full", "simplified", "approximate"),
+def _bode_models(source, levels) -> tuple[object, list]:
+    """The base model of ``source`` and the models named or given by ``levels``."""
+    from booster_sym.compare import _as_model
+
+    base = _as_model(source, stacklevel=4)
+    models = []
+    for lev in levels:
+        if not isinstance(lev, str):
+            models.append(_as_model(lev))
+        elif lev in ("full", "simplified", "approximate"):
+            models.append(base.with_level(lev))
+        else:  # an assumption's name: the full model with it alone
+            models.append(base.with_level("full", assumptions=(lev,)))
+    return base, models
+
+
+def write_bode_levels(source, path: str | os.PathLike,
+                      levels: Sequence = ("full", "simplified", "approximate"),
                       title: str = "") -> Path:
-    """Bode magnitude and phase of ``delta_c''/delta`` for several model levels.
+    """Bode magnitude and phase of ``delta_c''/delta`` for several models.
 
-    ``levels`` are names understood by :mod:`booster_sym.compare` (``full``,
-    ``simplified``, ``approximate`` or an assumption's name). The frequency
-    grid is dense around every bending resonance and tail-wags-dog frequency.
+    The frequency grid is dense around every bending resonance and
+    tail-wags-dog frequency.
+
+    Parameters
+    ----------
+    source : BoosterModel or Vehicle
+        The vehicle (a model of any level stands for its vehicle). A values
+        dict is still accepted for one release, with a DeprecationWarning.
+    path : str or os.PathLike
+        The PNG to write (atomically).
+    levels : sequence of BoosterModel or str
+        The curves: models of the vehicle (legend: ``model.label``), or level
+        names (``"full"``, ``"simplified"``, ``"approximate"``, or an
+        assumption's name for the full model with it alone) taken from
+        ``source``.
+    title : str
+        Figure title (default: a generic one).
+
+    Returns
+    -------
+    Path
+        ``path``.
     """
-    from booster_sym.compare import _level_transfer
-    from booster_sym.roots import count_modes
-
     plt = require_matplotlib()
-    n = count_modes(values)
-    marks = [values[f"omega_{i}"] for i in range(1, n + 1)]
-    base = np.geomspace(0.1, 5 * max(marks + [10.0]), 600)
+    base, models = _bode_models(source, levels)
+    marks = [float(x) for x in base.mode_array("omega")]
+    grid = np.geomspace(0.1, 5 * max(marks + [10.0]), 600)
     dense = [np.linspace(0.97 * w, 1.03 * w, 120) for w in marks]
-    w = np.unique(np.concatenate([base, *dense]))
+    w = np.unique(np.concatenate([grid, *dense]))
     fig, (am, ap) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
-    for level, style in zip(levels, ("-", "--", ":", "-.", "-"), strict=False):
-        f = _level_transfer(level, values)
-        h = np.array([f(1j * x) for x in w])
-        am.semilogx(w, 20 * np.log10(np.abs(h)), style, label=level, lw=1.2)
-        ap.semilogx(w, np.degrees(np.unwrap(np.angle(h))), style, label=level, lw=1.2)
+    for model, style in zip(models, ("-", "--", ":", "-.", "-"), strict=False):
+        h = model.frequency_response(w)
+        am.semilogx(w, 20 * np.log10(np.abs(h)), style, label=model.label, lw=1.2)
+        ap.semilogx(w, np.degrees(np.unwrap(np.angle(h))), style, label=model.label,
+                    lw=1.2)
     am.set_ylabel("|delta_c''/delta| (dB)")
     ap.set_ylabel("phase (deg)")
     ap.set_xlabel("frequency (rad/s)")

@@ -43,6 +43,7 @@ __all__ = [
     "transfer",
     "approximate",
     "polynomial_coefficients",
+    "mode_denominator",
 ]
 
 
@@ -83,6 +84,26 @@ def transfer(summary: EquationSummary, output: sp.Symbol,
     if output not in solved:
         raise ValueError(f"{summary.name}: no equation for {output}")
     return ratio(output)
+
+
+def mode_denominator(i: int, a_bar: sp.Expr) -> sp.Expr:
+    """``D_i(p) = 1 + 2 zeta_i p/(a_bar_i omega_i) + p^2/(a_bar_i omega_i^2)``.
+
+    The one definition of a mode's denominator (Fig. 2), for ``a_bar_i`` given
+    as an expression (exact or approximate) or as the Fig. 2 symbol.
+
+    Parameters
+    ----------
+    i : int
+        Mode number (1-based).
+    a_bar : sympy.Expr
+
+    Returns
+    -------
+    sympy.Expr
+    """
+    M = mode(i)
+    return 1 + 2 * M.zeta * p / (a_bar * M.omega) + p**2 / (a_bar * M.omega**2)
 
 
 def polynomial_coefficients(expr: sp.Expr) -> list[sp.Expr]:
@@ -136,9 +157,7 @@ class ModeRelating:
 
     def denominator(self) -> sp.Expr:
         """``1 + 2 zeta_i p/(a_bar_i omega_i) + p^2/(a_bar_i omega_i^2)``."""
-        M = mode(self.i)
-        return (1 + 2 * M.zeta * p / (self.a_bar * M.omega)
-                + p**2 / (self.a_bar * M.omega**2))
+        return mode_denominator(self.i, self.a_bar)
 
 
 @dataclass(frozen=True)
@@ -221,8 +240,7 @@ def _exact(summary: EquationSummary) -> RelatingFunctions:
         S_q = sp.factor(Nq[0] / D[0])
         omega_z_sq = sp.factor(Nq[0] / Nq[2])
         l_i = sp.factor(-Nq[2] / s["m_n"])
-        RF = S_q * (1 + p**2 / omega_z_sq) / (
-            1 + 2 * M.zeta * p / (a_bar * M.omega) + p**2 / (a_bar * M.omega**2))
+        RF = S_q * (1 + p**2 / omega_z_sq) / mode_denominator(i, a_bar)
         mode_out.append(ModeRelating(i, l_i, a_bar, omega_z_sq, S_q, RF))
     PF_n = transfer(summary, delta, s["delta_a"])
     rf_theta = S_theta * (1 + p**2 / omega_z0_sq) / p**2
@@ -235,11 +253,9 @@ def _approx(exact: RelatingFunctions) -> RelatingFunctions:
     omega_z0_sq = approximate(exact.omega_z0_sq)
     mode_out = []
     for M in exact.modes:
-        ms = mode(M.i)
         a_bar, S_q = approximate(M.a_bar), approximate(M.S_q)
         omega_z_sq = approximate(M.omega_z_sq)
-        RF = S_q * (1 + p**2 / omega_z_sq) / (
-            1 + 2 * ms.zeta * p / (a_bar * ms.omega) + p**2 / (a_bar * ms.omega**2))
+        RF = S_q * (1 + p**2 / omega_z_sq) / mode_denominator(M.i, a_bar)
         mode_out.append(ModeRelating(M.i, approximate(M.l), a_bar, omega_z_sq,
                                      S_q, RF))
     num, den = sp.fraction(sp.cancel(exact.PF_n))

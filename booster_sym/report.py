@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 
 from booster_sym.model import BoosterModel
-from booster_sym.numeric import MODELS, Fig2Values, numeric_model
+from booster_sym.numeric import MODELS, Fig2Values
 
 __all__ = ["derive_json", "derive_text", "analyze_json", "analyze_text",
            "evaluate_vehicle"]
@@ -72,8 +72,7 @@ def evaluate_vehicle(vehicle, model: str = "simplified") -> Fig2Values:
     """
     if model not in MODELS:
         raise ValueError(f"model must be one of {sorted(MODELS)}, got {model!r}")
-    return numeric_model(vehicle.n_modes, MODELS[model]).evaluate(
-        vehicle.values(), model)
+    return BoosterModel(vehicle, model).fig2()
 
 
 def _pair(z: complex) -> list[float]:
@@ -199,9 +198,8 @@ def analyze_text(vehicle, model: str = "simplified",
 
 def full_json(vehicle, input: str = "delta", output: str = "delta_c2") -> dict:
     """``analyze --model full --json``: poles and zeros of the unsimplified A-1."""
-    from booster_sym.fullmodel import full_model
-
-    z, P = full_model(vehicle.n_modes, input, (), output).zeros_poles(vehicle.values())
+    model = BoosterModel(vehicle, "full", input, output=output)
+    z, P = model.zero_set(), model.pole_set()
     return {"vehicle": vehicle.name, "model": "full", "input": input,
             "output": output,
             "poles": P.pairs(), "zeros": z.pairs(), "zeros_method": z.method,

@@ -16,13 +16,19 @@ import html
 import io
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 from datetime import date
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 from booster_sym import __version__
 from booster_sym._io import atomic_write, atomic_write_text
+from booster_sym.model import AERO_KEYS, BOOSTER_KEYS, MODE_KEYS, BoosterModel
 
-__all__ = ["report_html", "write_report", "SECTIONS"]
+__all__ = ["report_html", "report_latex", "write_report", "blocks", "SECTIONS",
+           "ReportContext"]
 
 
 Block = tuple
@@ -46,28 +52,100 @@ def _g(x, digits=6) -> str:
     return f"{x:.{digits}g}"
 
 
-def section_parameters(vehicle, ctx) -> str:
-    """The vehicle file's numbers and where they come from."""
-    v = vehicle
-    rows = [[k, _g(getattr(v, k))] for k in
-            ("T", "m", "I", "l_g", "m_n", "l_n", "I_n", "omega_n", "zeta_n", "SR_rd")]
-    rows += [[k, _g(x)] for k, x in v.aero.items()]
-    modes = [[i, _g(m.omega), _g(m.zeta), _g(m.phi_g), _g(m.lambda_g),
-              _g(m.lambda_rg), _g(m.lambda_ig)] for i, m in enumerate(v.modes, 1)]
-    return [("h2", "1. Vehicle"), ("p", f"{v.name} ({v.path})"),
-            ("small", v.source), _table(["key", "value (SI)"], rows),
-            _table(["mode", "omega", "zeta", "phi_g", "lambda_g", "lambda_rg",
-                    "lambda_ig"], modes)]
+@dataclass
+class ReportContext:
+    """What every section shares: the vehicle's models, built once.
+
+    Attributes
+    ----------
+    tmpdir : Path
+        A scratch directory for figures.
+    models : dict of str to BoosterModel
+        By label: ``full``, then :func:`booster_sym.compare.default_levels`
+        (``simplified``, ``approximate``, each assumption alone); their poles,
+        zeros and responses are computed once and shared by the sections.
+    """
+
+    tmpdir: Path
+    models: dict[str, BoosterModel]
+
+    @classmethod
+    def of(cls, model: BoosterModel, tmpdir: Path) -> ReportContext:
+        """The context of one vehicle.
+
+        Parameters
+        ----------
+        model : BoosterModel
+            The vehicle, at any level.
+        tmpdir : Path
+
+        Returns
+        -------
+        ReportContext
+        """
+        from booster_sym.compare import default_levels
+
+        full = model.with_level("full")
+        return cls(tmpdir, {m.label: m for m in [full, *default_levels(full)]})
+
+    def __getitem__(self, label: str) -> BoosterModel:
+        """The model of ``label`` (``"full"``, ``"simplified"``, ...)."""
+        return self.models[label]
 
 
-def section_fig2(vehicle, ctx) -> str:
-    """Fig. 2 relating parameters, exact (A-2) and approximate."""
-    from booster_sym.cases import mode_cases
-    from booster_sym.report import evaluate_vehicle
+def _model(source: Any) -> BoosterModel:
+    """A model of ``source`` (a Vehicle, or a BoosterModel returned as is)."""
+    if isinstance(source, BoosterModel):
+        return source
+    return BoosterModel(source, "simplified")
 
-    ex = evaluate_vehicle(vehicle, "simplified")
-    ap = evaluate_vehicle(vehicle, "approximate")
-    cases = mode_cases(vehicle.values())
+
+def section_parameters(model: BoosterModel, ctx: ReportContext) -> list[Block]:
+    """The vehicle file's numbers and where they come from.
+
+    Parameters
+    ----------
+    model : BoosterModel
+        The vehicle (at the simplified level).
+    ctx : ReportContext
+
+    Returns
+    -------
+    list of Block
+    """
+    rows = [[k, _g(model.constant(k))] for k in BOOSTER_KEYS + AERO_KEYS]
+    cols = np.stack([model.mode_array(k) for k in MODE_KEYS], axis=-1)
+    modes = [[i, *(_g(x) for x in row)] for i, row in enumerate(cols, 1)]
+    v = model.vehicle
+    where = f"{model.name} ({v.path})" if v is not None else model.name
+    return [("h2", "1. Vehicle"), ("p", where),
+            ("small", v.source if v is not None else ""),
+            _table(["key", "value (SI)"], rows),
+            _table(["mode", *MODE_KEYS], modes)]
+
+
+_FIG2_MODE_ROWS = ("a_bar_{i}", "omega_{i} sqrt(a_bar_{i}) (rad/s)",
+                   "omega_z{i} (rad/s)", "S_b[delta; q_{i}]", "l_{i} (m)",
+                   "Fig. 5 case of mode {i}")
+"""Row labels of one mode in the Fig. 2 table (display text)."""
+
+
+def section_fig2(model: BoosterModel, ctx: ReportContext) -> list[Block]:
+    """Fig. 2 relating parameters, exact (A-2) and approximate.
+
+    Parameters
+    ----------
+    model : BoosterModel
+    ctx : ReportContext
+
+    Returns
+    -------
+    list of Block
+    """
+    simplified = ctx["simplified"]
+    ex = simplified.fig2()
+    ap = ctx["approximate"].fig2()
+    cases = simplified.cases()
     rows = [["S_theta = S_b[delta; theta''] (1/s^2)", _g(ex.S_theta), _g(ap.S_theta)],
             ["omega_z0 (rad/s)", _g(math.sqrt(ex.omega_z0_sq)),
              _g(math.sqrt(ap.omega_z0_sq))],
@@ -76,14 +154,12 @@ def section_fig2(vehicle, ctx) -> str:
         i = a.i
         wz = [math.sqrt(m.omega_z_sq) if m.omega_z_sq and m.omega_z_sq > 0 else None
               for m in (a, b)]
-        rows += [[f"a_bar_{i}", _g(a.a_bar), _g(b.a_bar)],
-                 [f"omega_{i} sqrt(a_bar_{i}) (rad/s)", _g(a.resonance),
-                  _g(b.resonance)],
-                 [f"omega_z{i} (rad/s)", _g(wz[0]), _g(wz[1])],
-                 [f"S_b[delta; q_{i}]", _g(a.S_q), _g(b.S_q)],
-                 [f"l_{i} (m)", _g(a.l), _g(b.l)],
-                 [f"Fig. 5 case of mode {i}", cases[i - 1].case or "-",
-                  cases[i - 1].note or ""]]
+        cells = [(_g(a.a_bar), _g(b.a_bar)), (_g(a.resonance), _g(b.resonance)),
+                 (_g(wz[0]), _g(wz[1])), (_g(a.S_q), _g(b.S_q)),
+                 (_g(a.l), _g(b.l)),
+                 (cases[i - 1].case or "-", cases[i - 1].note or "")]
+        rows += [[label.format(i=i), *c]
+                 for label, c in zip(_FIG2_MODE_ROWS, cells, strict=True)]
     return [("h2", "2. Fig. 2 relating parameters"),
             ("p", "Exact: read off Equation Summary A-2 regenerated from A-1. "
                   "Approximate: the paper's approximate forms (leading term for a "
@@ -92,29 +168,46 @@ def section_fig2(vehicle, ctx) -> str:
             *(("warn", w) for w in ex.warnings)]
 
 
-def section_zeros(vehicle, ctx) -> str:
-    """Poles and zeros of (RF)_b[delta; delta_c'']."""
-    from booster_sym.model import BoosterModel
+def section_zeros(model: BoosterModel, ctx: ReportContext) -> list[Block]:
+    """Poles and zeros of (RF)_b[delta; delta_c''].
 
-    model = BoosterModel(vehicle, "simplified")
-    z = model.zero_set()
+    Parameters
+    ----------
+    model : BoosterModel
+    ctx : ReportContext
+
+    Returns
+    -------
+    list of Block
+    """
+    simplified = ctx["simplified"]
+    z = simplified.zero_set()
     rows = [[_g(x), _g(abs(x), 5)] for x in z.values]
-    prow = [[_g(x), _g(abs(x), 5)] for x in model.poles()]
+    prow = [[_g(x), _g(abs(x), 5)] for x in simplified.poles()]
     return [("h2", "3. Poles and zeros of (RF)_b[delta; delta_c'']"),
             ("p", "Zeros from the Rosenbrock pencil, refined; largest relative "
                   f"backward error {z.residuals.max(initial=0):.1e}."),
             _table(["zero (1/s)", "|z|"], rows), _table(["pole (1/s)", "|p|"], prow)]
 
 
-def section_locus(vehicle, ctx) -> str:
-    """The successive root-locus factorization, one plot per step."""
-    if vehicle.n_modes == 0:
+def section_locus(model: BoosterModel, ctx: ReportContext) -> list[Block]:
+    """The successive root-locus factorization, one plot per step.
+
+    Parameters
+    ----------
+    model : BoosterModel
+    ctx : ReportContext
+
+    Returns
+    -------
+    list of Block
+    """
+    if model.n_modes == 0:
         return [("h2", "4. Successive root locus"), ("p", "No bending modes.")]
-    from booster_sym.locus import successive_locus
     from booster_sym.plots import plot_locus_step, require_matplotlib
 
     plt = require_matplotlib()
-    steps = successive_locus(vehicle.values())
+    steps = ctx["simplified"].locus()
     parts: list[Block] = [
         ("h2", "4. Successive root locus (Equation Summary 1, Fig. 4)"),
         ("p", "Step j: the zeros of A_j + k B_j as k runs from 0 to K_j; 180 deg "
@@ -134,24 +227,38 @@ def section_locus(vehicle, ctx) -> str:
     return parts
 
 
-def section_levels(vehicle, ctx) -> str:
-    """Model levels against the unsimplified A-1."""
-    if vehicle.n_modes == 0:
+def section_levels(model: BoosterModel, ctx: ReportContext) -> list[Block]:
+    """Model levels against the unsimplified A-1.
+
+    Parameters
+    ----------
+    model : BoosterModel
+    ctx : ReportContext
+
+    Returns
+    -------
+    list of Block
+    """
+    if model.n_modes == 0:
         return []
-    from booster_sym.compare import compare_json
+    from booster_sym.compare import compare_levels
     from booster_sym.plots import require_matplotlib, write_bode_levels
 
-    d = compare_json(vehicle)
+    full = ctx["full"]
+    others = [m for label, m in ctx.models.items() if label != "full"]
     rows = []
-    for k, lev in d["levels"].items():
-        rows.append([k if k in ("simplified", "approximate") else f"{k} alone",
-                     f"{lev['max_zero_error']:.2e}",
+    for label, res in compare_levels(full, others).items():
+        if label == "full":
+            continue
+        lev = res.as_dict()
+        rows.append([label, f"{lev['max_zero_error']:.2e}",
                      " ".join(f"{x:.1e}" for x in lev["mode_pole_errors"]),
                      " ".join(f"{x:.2f}" for x in lev["band_gain_db"]),
                      " ".join(f"{x:.1f}" for x in lev["band_phase_deg"])])
     require_matplotlib()
-    tmp = ctx["tmpdir"] / "bode.png"
-    write_bode_levels(vehicle.values(), tmp, title=f"{vehicle.name}: model levels")
+    tmp = ctx.tmpdir / "bode.png"
+    write_bode_levels(full, tmp, [full, ctx["simplified"], ctx["approximate"]],
+                      title=f"{model.name}: model levels")
     return [("h2", "5. Do the simplifications hold? Levels against the full A-1"),
             _table(["level", "max zero error", "mode pole errors",
                     "band gain error (dB)", "band phase error (deg)"], rows),
@@ -160,8 +267,18 @@ def section_levels(vehicle, ctx) -> str:
             ("figure", tmp.read_bytes())]
 
 
-def section_errata(vehicle, ctx) -> str:
-    """The recorded errata of the paper (the derivation decides)."""
+def section_errata(model: BoosterModel, ctx: ReportContext) -> list[Block]:
+    """The recorded errata of the paper (the derivation decides).
+
+    Parameters
+    ----------
+    model : BoosterModel
+    ctx : ReportContext
+
+    Returns
+    -------
+    list of Block
+    """
     from booster_sym.paper_check import load_errata
 
     rows = [[e.id, e.where, e.kind, e.printed, e.derived] for e in load_errata()]
@@ -171,9 +288,11 @@ def section_errata(vehicle, ctx) -> str:
             _table(["id", "where", "kind", "printed", "derived"], rows)]
 
 
-SECTIONS: list[Callable] = [section_parameters, section_fig2, section_zeros,
-                            section_locus, section_levels, section_errata]
-"""The report's sections in order; each is ``f(vehicle, ctx) -> [blocks]``."""
+SECTIONS: list[Callable[[BoosterModel, ReportContext], list[Block]]] = [
+    section_parameters, section_fig2, section_zeros, section_locus, section_levels,
+    section_errata]
+"""The report's sections in order; each is ``f(model, ctx) -> [blocks]`` with
+``model`` the vehicle at the simplified level and ``ctx`` a :class:`ReportContext`."""
 
 _CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;
 line-height:1.4}table{border-collapse:collapse;margin:0.6em 0}td,th{border:1px
@@ -182,10 +301,23 @@ solid #bbb;padding:2px 8px;font-size:0.9em;text-align:left}th{background:#eee}
 img{max-width:100%}h2{border-bottom:1px solid #ccc;margin-top:1.6em}"""
 
 
-def blocks(vehicle, tmpdir: Path) -> list[Block]:
-    """Every section's blocks, in order."""
-    ctx = {"tmpdir": tmpdir}
-    return [b for section in SECTIONS for b in section(vehicle, ctx)]
+def blocks(vehicle: Any, tmpdir: Path) -> list[Block]:
+    """Every section's blocks, in order.
+
+    Parameters
+    ----------
+    vehicle : Vehicle or BoosterModel
+        The vehicle (a model of any level stands for its vehicle).
+    tmpdir : Path
+        Scratch directory for figures.
+
+    Returns
+    -------
+    list of Block
+    """
+    ctx = ReportContext.of(_model(vehicle), tmpdir)
+    model = ctx["simplified"]
+    return [b for section in SECTIONS for b in section(model, ctx)]
 
 
 def _html_block(b: Block) -> str:
@@ -214,8 +346,22 @@ def _header(vehicle) -> tuple[str, str]:
     return title, sub
 
 
-def report_html(vehicle, tmpdir: Path, content: list[Block] | None = None) -> str:
-    """The report of ``vehicle`` as one standalone HTML document."""
+def report_html(vehicle: Any, tmpdir: Path, content: list[Block] | None = None
+                ) -> str:
+    """The report of ``vehicle`` as one standalone HTML document.
+
+    Parameters
+    ----------
+    vehicle : Vehicle or BoosterModel
+    tmpdir : Path
+        Scratch directory for figures.
+    content : list of Block, optional
+        The blocks (default :func:`blocks`).
+
+    Returns
+    -------
+    str
+    """
     content = blocks(vehicle, tmpdir) if content is None else content
     title, sub = _header(vehicle)
     body = "".join(_html_block(b) for b in content)
@@ -225,8 +371,20 @@ def report_html(vehicle, tmpdir: Path, content: list[Block] | None = None) -> st
             "</body></html>\n")
 
 
-def report_latex(vehicle, content: list[Block], figdir: Path) -> str:
-    """The same report as a LaTeX document; figures are written to ``figdir``."""
+def report_latex(vehicle: Any, content: list[Block], figdir: Path) -> str:
+    """The same report as a LaTeX document; figures are written to ``figdir``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle or BoosterModel
+        For the title (its ``name``).
+    content : list of Block
+    figdir : Path
+
+    Returns
+    -------
+    str
+    """
     from booster_sym.latex import escape_text
 
     title, sub = _header(vehicle)
@@ -262,13 +420,25 @@ def report_latex(vehicle, content: list[Block], figdir: Path) -> str:
     return "\n".join(out) + "\n"
 
 
-def write_report(vehicle, out_dir: str | Path, pdf: bool = True
+def write_report(vehicle: Any, out_dir: str | Path, pdf: bool = True
                  ) -> tuple[Path, Path | None]:
     """Write ``report.html`` (and, where a TeX engine exists, ``report.pdf``).
 
-    Returns the HTML path and the PDF path (None without TeX or with
-    ``pdf=False``). The PDF is built in a temporary folder and copied into
-    ``out_dir`` atomically.
+    The PDF is built in a temporary folder and copied into ``out_dir``
+    atomically.
+
+    Parameters
+    ----------
+    vehicle : Vehicle or BoosterModel
+    out_dir : str or Path
+    pdf : bool
+        Also try the PDF.
+
+    Returns
+    -------
+    html_path : Path
+    pdf_path : Path or None
+        None without TeX or with ``pdf=False``.
     """
     import shutil
     import tempfile

@@ -33,11 +33,15 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from booster_sym.numeric import numeric_model
+from booster_sym.model import BoosterModel, count_modes
+
+Model = BoosterModel | Mapping[str, float]
+"""A :class:`BoosterModel` (simplified or approximate level) or, for one more
+release, a value dict with the Fig. 2 form given separately."""
 
 __all__ = ["Zeros", "zeros", "zeros_companion", "zeros_mpmath", "rosenbrock",
-           "reference_frequency", "count_modes", "matrix_polynomial_roots",
-           "scaled_system"]
+           "reference_frequency", "count_modes", "as_model", "Model",
+           "matrix_polynomial_roots", "scaled_system"]
 
 INFINITE = 1e7
 """Eigenvalues beyond ``INFINITE * omega_ref`` are taken as infinite."""
@@ -74,20 +78,43 @@ def _sorted(z: np.ndarray) -> np.ndarray:
     return z[np.lexsort((z.real, np.round(z.imag, 12)))]
 
 
-def count_modes(values: Mapping[str, float]) -> int:
-    """Number of bending modes in a value dict (``omega_1``, ``omega_2``, ...)."""
-    n = 0
-    while f"omega_{n + 1}" in values:
-        n += 1
-    return n
+def as_model(model: Model, form: str | None = None) -> BoosterModel:
+    """The :class:`BoosterModel` of ``model`` (a model, or a value dict).
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+    form : {"exact", "approx"}, optional
+        The Fig. 2 form of a value dict (default exact); for a model it must
+        agree with the model's level.
+
+    Returns
+    -------
+    BoosterModel
+    """
+    if isinstance(model, BoosterModel):
+        if form is not None and form != model.form:
+            raise ValueError(f"form {form!r} disagrees with the model level "
+                             f"{model.level!r}")
+        return model
+    return BoosterModel.from_values(
+        model, "approximate" if form == "approx" else "simplified")
 
 
-def reference_frequency(values: Mapping[str, float], n: int) -> float:
-    """A frequency scale for the problem: geometric mean of the modes and 1/SR."""
-    freqs = [values[f"omega_{i}"] for i in range(1, n + 1)]
-    if values.get("SR_rd", 0) > 0:
-        freqs.append(1.0 / values["SR_rd"])
-    return float(np.exp(np.mean(np.log(freqs)))) if freqs else 1.0
+def reference_frequency(model: Model, n: int | None = None) -> float:
+    """A frequency scale for the problem: geometric mean of the modes and 1/SR.
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+    n : int, optional
+        Ignored (the model knows its modes); kept for old callers.
+
+    Returns
+    -------
+    float
+    """
+    return float(as_model(model).reference_frequency())
 
 
 @dataclass(frozen=True)
@@ -106,51 +133,57 @@ class _System:
         return self.R1 + 2 * s * self.R2
 
 
-def rosenbrock(values: Mapping[str, float], modes: Sequence[int] | None = None,
+def rosenbrock(model: Model, modes: Sequence[int] | None = None,
                gains: Mapping[int, float] | None = None,
-               form: str = "exact") -> _System:
+               form: str | None = None) -> _System:
     """The equilibrated, dimensionless Rosenbrock matrix (:func:`rosenbrock_raw`)."""
-    n = count_modes(values)
-    return scaled_system(rosenbrock_raw(values, modes, gains, form),
-                         reference_frequency(values, n))
+    m = as_model(model, form)
+    return scaled_system(rosenbrock_raw(m, modes, gains), m.reference_frequency())
 
 
-def transfer(values: Mapping[str, float], pv: complex, form: str = "exact") -> complex:
+def transfer(model: Model, pv: complex, form: str | None = None) -> complex:
     """``(RF)_b[delta; delta_c'']`` at the complex point ``pv``, by a linear solve
     of the Rosenbrock system (all modes)."""
-    R = rosenbrock_raw(values, form=form)
+    R = rosenbrock_raw(model, form=form)
     S = R[0] + pv * R[1] + pv * pv * R[2]
     x = np.linalg.solve(S[:-1, :-1], -S[:-1, -1])
     return complex(S[-1, :-1] @ x + S[-1, -1])
 
 
-def rosenbrock_raw(values: Mapping[str, float], modes: Sequence[int] | None = None,
+def rosenbrock_raw(model: Model, modes: Sequence[int] | None = None,
                    gains: Mapping[int, float] | None = None,
-                   form: str = "exact") -> np.ndarray:
+                   form: str | None = None) -> np.ndarray:
     """The raw Rosenbrock matrix coefficients of ``delta_c''/delta``, shape (3, N, N).
 
     Parameters
     ----------
-    values : mapping
-        Vehicle values (``Vehicle.values()``).
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
     modes : sequence of int, optional
         Modes included (default all).
     gains : mapping, optional
         Multiplier of a mode's forcing ``n_i(p)`` (the successive locus runs a
         mode's gain from 0 to 1); default 1.
-    form : {"exact", "approx"}
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    numpy.ndarray
     """
-    n = count_modes(values)
+    m = as_model(model, form)
+    n = m.n_modes
     modes = list(range(1, n + 1)) if modes is None else list(modes)
     gains = gains or {}
-    paths = numeric_model(n, form).path_coefficients(values)
+    paths = m.path_coefficients()
+    lam_ig, lam_rg = m.mode_array("lambda_ig"), m.mode_array("lambda_rg")
     size = len(modes) + 2
     R = np.zeros((3, size, size))
     (num, den) = paths["rigid"]  # p^2 theta_bar = num(p)/den delta
     R[2, 0, 0] = den[0]
     for k, c in enumerate(num):
         R[k, 0, size - 1] = -c
-    SR = values["SR_rd"]
+    SR = m.constant("SR_rd")
     out = size - 1
     R[0, out, 0], R[1, out, 0] = 1.0, SR
     for col, i in enumerate(modes, start=1):
@@ -160,8 +193,8 @@ def rosenbrock_raw(values: Mapping[str, float], modes: Sequence[int] | None = No
             R[k, col, col] = c
         for k, c in enumerate(num):
             R[k, col, size - 1] = -g * c
-        R[0, out, col] = -values[f"lambda_ig_{i}"]
-        R[1, out, col] = -SR * values[f"lambda_rg_{i}"]
+        R[0, out, col] = -lam_ig[i - 1]
+        R[1, out, col] = -SR * lam_rg[i - 1]
     return R
 
 
@@ -217,7 +250,10 @@ def _refine(system: _System, s: complex, steps: int = 8) -> tuple[complex, float
         sv = np.linalg.svd(system.at(x), compute_uv=False)
         return float(sv[-1] / sv[0]) if sv[0] > 0 else 0.0
 
-    best, err = s, backward(s)
+    # Newton steps are taken while they shrink (quadratic convergence); the
+    # backward error decides between the start and the last point only
+    start, err0 = s, backward(s)
+    best, last = s, np.inf
     for _ in range(steps):
         try:
             X = np.linalg.solve(system.at(best), system.derivative(best))
@@ -226,14 +262,16 @@ def _refine(system: _System, s: complex, steps: int = 8) -> tuple[complex, float
         tr = np.trace(X)
         if tr == 0 or not np.isfinite(tr):
             break
-        cand = best - 1.0 / tr
-        e = backward(cand)
-        if not e < err:
+        step = abs(1.0 / tr)
+        if not step < last:
             break
-        best, err = cand, e
-        if abs(1.0 / tr) <= 1e-16 * max(abs(best), 1e-300):
+        best, last = best - 1.0 / tr, step
+        if step <= 1e-16 * max(abs(best), 1e-300):
             break
-    return best, err
+    if best == start:
+        return start, err0
+    err = backward(best)
+    return (best, err) if err <= err0 else (start, err0)
 
 
 def _pencil_zeros(system: _System, refine: bool = True
@@ -256,19 +294,19 @@ def _pencil_zeros(system: _System, refine: bool = True
     return np.array(refined, dtype=complex), np.array(errs), int((~finite).sum())
 
 
-def zeros(values: Mapping[str, float], modes: Sequence[int] | None = None,
-          gains: Mapping[int, float] | None = None, form: str = "exact",
+def zeros(model: Model, modes: Sequence[int] | None = None,
+          gains: Mapping[int, float] | None = None, form: str | None = None,
           refine: bool = True) -> Zeros:
     """Zeros of ``(RF)_b[delta; delta_c'']`` from the Rosenbrock pencil, refined.
 
     Parameters
     ----------
-    values : mapping
-        Vehicle values.
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
     modes : sequence of int, optional
         Modes included (default all); ``gains`` scales a mode's forcing.
-    form : {"exact", "approx"}
-        Relating functions of the simplified (A-2) or approximate model.
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict: the simplified (A-2) or approximate model.
     refine : bool
         Newton refinement and backward errors (default); without, the bare
         pencil eigenvalues and ``nan`` residuals (intermediate points of a
@@ -279,23 +317,26 @@ def zeros(values: Mapping[str, float], modes: Sequence[int] | None = None,
     Zeros
         ``residuals`` are ``sigma_min(R)/||R||`` of the equilibrated matrix.
     """
-    system = rosenbrock(values, modes, gains, form)
+    m = as_model(model, form)
+    system = rosenbrock(m, modes, gains)
     s, errs, _ = _pencil_zeros(system, refine)
     z = s * system.omega_ref
     order = np.lexsort((z.real, np.round(z.imag, 12)))
-    n = count_modes(values) if modes is None else len(modes)
+    n = m.n_modes if modes is None else len(modes)
     # the linearization has 2(n+2) eigenvalues; 2n+3 finite at full degree
     deficit = max(0, 2 * n + 3 - len(z))
     return Zeros(z[order], errs[order], "rosenbrock-pencil", deficit)
 
 
-def _numerator_terms(values, lib, form="exact"):
+def _numerator_terms(model, lib, form=None):
     """Polynomials (constant first, dimensionless s = p/omega_ref) of N's paths."""
-    n = count_modes(values)
+    m = as_model(model, form)
+    n = m.n_modes
     backend = "numpy" if lib is np else "mpmath"
-    paths = numeric_model(n, form, backend).path_coefficients(values)
-    w = lib.mpf(reference_frequency(values, n)) if lib is not np else \
-        reference_frequency(values, n)
+    paths = m.path_coefficients(backend)
+    w = lib.mpf(m.reference_frequency()) if lib is not np else \
+        m.reference_frequency()
+    lam_ig, lam_rg = m.mode_array("lambda_ig"), m.mode_array("lambda_rg")
 
     def scaled(c):
         return [ck * w**k for k, ck in enumerate(c)]
@@ -304,12 +345,12 @@ def _numerator_terms(values, lib, form="exact"):
     S_theta = num0[0] / den0[0]
     # p^2 theta_bar/(S_theta delta) = r(s), r(0) = 1
     rigid = [x / (den0[0] * S_theta) for x in scaled(num0)]
-    SR = values["SR_rd"]
+    SR = m.constant("SR_rd")
     modes_ = []
     for i in range(1, n + 1):
         num, den = paths[f"mode_{i}"]
         # p^2 sensed_i q_i/(S_theta delta) = s^2 num(s) sensed(s)/den(s), den(0) = 1
-        sensed = [values[f"lambda_ig_{i}"], SR * values[f"lambda_rg_{i}"] * w]
+        sensed = [float(lam_ig[i - 1]), SR * float(lam_rg[i - 1]) * w]
         num_s = [x * w * w / (den[0] * S_theta) for x in scaled(num)]
         modes_.append((num_s, [x / den[0] for x in scaled(den)], sensed))
     return rigid, [1, SR * w], modes_, w
@@ -330,7 +371,7 @@ def _polyadd(a, b):
     return out
 
 
-def _numerator(values, lib, form="exact"):
+def _numerator(values, lib, form=None):
     """N(s) = r(s)(1 + SR w s) prod d_i - s^2 sum n_i sensed_i prod_(k!=i) d_k."""
     rigid, rate, modes_, w = _numerator_terms(values, lib, form)
     total = _polymul(rigid, rate)
@@ -345,7 +386,7 @@ def _numerator(values, lib, form="exact"):
     return total, w
 
 
-def _sum_form(values, lib=np, form="exact"):
+def _sum_form(values, lib=np, form=None):
     """F(s) = N(s)/prod d_i(s) and F'(s) evaluated from the paths (no expansion)."""
     rigid, rate, modes_, w = _numerator_terms(values, lib, form)
 
@@ -390,7 +431,7 @@ def _newton_sum_form(F, s, steps=12):
     return best
 
 
-def zeros_companion(values: Mapping[str, float]) -> Zeros:
+def zeros_companion(values: Model) -> Zeros:
     """Zeros from the expanded numerator's companion matrix, refined on the sum form.
 
     The independent check of :func:`zeros`: the numerator is expanded in the
@@ -414,13 +455,12 @@ def zeros_companion(values: Mapping[str, float]) -> Zeros:
         res.append(abs(f) / scale)
     z = np.array(out, dtype=complex)
     order = np.lexsort((z.real, np.round(z.imag, 12)))
-    n = count_modes(values)
+    n = as_model(values).n_modes
     return Zeros(z[order], np.array(res)[order], "companion+newton",
                  max(0, 2 * n + 3 - len(z)))
 
 
-def zeros_mpmath(values: Mapping[str, float], dps: int = 50,
-                 form: str = "exact") -> Zeros:
+def zeros_mpmath(values: Model, dps: int = 50, form: str | None = None) -> Zeros:
     """Zeros at ``dps`` decimal digits: mpmath expansion and ``polyroots``.
 
     For badly conditioned vehicles (the ``--precision`` path). Each root is
@@ -454,6 +494,6 @@ def zeros_mpmath(values: Mapping[str, float], dps: int = 50,
             res.append(float(abs(f)))
     z = np.array(out, dtype=complex)
     order = np.lexsort((z.real, np.round(z.imag, 12)))
-    n = count_modes(values)
+    n = as_model(values, form).n_modes
     return Zeros(z[order], np.array(res)[order], f"mpmath-polyroots-{dps}",
                  max(0, 2 * n + 3 - len(z)))

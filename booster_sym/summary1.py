@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from booster_sym.equations import booster_symbols
+from booster_sym.relating import mode_denominator as relating_mode_denominator
 from booster_sym.relating import relating_functions
 from booster_sym.symbols import mode, p
 
@@ -99,9 +100,7 @@ def in_primary_symbols(expr: sp.Expr, n: int, form: str = "exact") -> sp.Expr:
 def mode_denominator(i: int, n: int | None = None) -> sp.Expr:
     """``D_i(p) = 1 + 2 zeta_i p/(a_bar_i omega_i) + p^2/(a_bar_i omega_i^2)``."""
     f = fig2_symbols(max(i, n or 0))
-    M = mode(i)
-    a = f.a_bar[i - 1]
-    return 1 + 2 * M.zeta * p / (a * M.omega) + p**2 / (a * M.omega**2)
+    return relating_mode_denominator(i, f.a_bar[i - 1])
 
 
 @dataclass(frozen=True)

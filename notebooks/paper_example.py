@@ -21,16 +21,15 @@ from importlib import resources
 
 import numpy as np
 
-from booster_sym.locus import successive_locus
-from booster_sym.numeric import numeric_model
+from booster_sym.model import BoosterModel
 from booster_sym.plots import write_locus_plots
 from booster_sym.vehicle import load_vehicle
 
 path = resources.files("booster_sym") / "data/vehicles/paper_example.toml"
-v = load_vehicle(str(path)).values()
-par = numeric_model(2).parameters(v)
-wz = [float(np.sqrt(par[k])) for k in ("omega_z0_sq", "omega_z_sq_1",
-                                        "omega_z_sq_2")]
+model = BoosterModel(load_vehicle(str(path)))
+f = model.fig2()
+wz = [float(np.sqrt(x)) for x in (f.omega_z0_sq, f.modes[0].omega_z_sq,
+                                   f.modes[1].omega_z_sq)]
 print("tail-wags-dog frequencies:", np.round(wz, 2))
 assert wz[0] > wz[1] > wz[2]
 
@@ -39,7 +38,7 @@ assert wz[0] > wz[1] > wz[2]
 # criterion is 180 degrees and every root stays on the imaginary axis.
 
 # %%
-s1, s2 = successive_locus(v)
+s1, s2 = model.locus()
 print("cancelled:", s1.common, " criterion:", s1.criterion)
 print("zeros after step 5:", np.round(s1.zeros, 3))
 assert s1.criterion == 180 and len(s1.common) == 1

@@ -4,7 +4,14 @@ import csv
 
 import pytest
 
-from booster_sym.flight import findings_markdown, main, sweep, worst_cases
+from booster_sym.flight import (
+    findings_markdown,
+    flight_models,
+    flight_row,
+    main,
+    sweep,
+    worst_cases,
+)
 
 
 @pytest.fixture(scope="module")
@@ -23,6 +30,33 @@ def test_high_frequency_claim_holds_and_low_frequency_warning(rows):
     assert by_t[72].rigid_pole > by_t[0].rigid_pole
     # the approximate forms are worse than the exact A-2 near the resonance
     assert all(r.gain_db_approximate > r.gain_db_simplified for r in rows)
+
+
+def test_a_row_from_the_models_against_direct_evaluations(rows):
+    import numpy as np
+
+    from booster_sym.fullmodel import full_model
+    from booster_sym.greensite import greensite_vehicle
+    from booster_sym.report import evaluate_vehicle
+
+    models = flight_models(72.0)
+    assert {k: m.label for k, m in models.items()} == {
+        "full": "full", "simplified": "simplified", "approximate": "approximate"}
+    swept = next(r for r in rows if r.t == 72)
+    row = flight_row(models, 72.0, swept.Q)
+    assert row == swept  # sweep() is flight_row of flight_models
+    v = greensite_vehicle(72.0)
+    mode = evaluate_vehicle(v, "simplified").modes[0]
+    assert row.omega_1 == v.modes[0].omega
+    assert row.resonance == pytest.approx(mode.resonance, rel=1e-14)
+    assert row.omega_z1 == pytest.approx(np.sqrt(mode.omega_z_sq), rel=1e-14)
+    zf, pf = full_model(1, "delta", ()).zeros_poles(v.values())
+    low = pf.values[np.abs(pf.values) < 0.5 * mode.resonance]
+    assert row.rigid_pole == pytest.approx(np.abs(low).max(), rel=1e-12)
+    approx = evaluate_vehicle(v, "approximate").modes[0].poles[0]
+    ref = pf.values[np.argmin(np.abs(pf.values - approx))]
+    assert row.pole_err_approximate == pytest.approx(abs(approx - ref) / abs(ref),
+                                                     rel=1e-9)
 
 
 def test_findings_are_generated_from_the_rows(rows):

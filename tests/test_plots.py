@@ -6,13 +6,13 @@ import pytest
 pytest.importorskip("matplotlib")
 
 from booster_sym.cli import main  # noqa: E402
-from booster_sym.locus import successive_locus  # noqa: E402
-from booster_sym.plots import write_locus_plots  # noqa: E402
+from booster_sym.model import BoosterModel  # noqa: E402
+from booster_sym.plots import write_bode_levels, write_locus_plots  # noqa: E402
 from booster_sym.vehicle import builtin_vehicle  # noqa: E402
 
 
 def test_one_png_per_step(tmp_path):
-    steps = successive_locus(builtin_vehicle().values())
+    steps = BoosterModel(builtin_vehicle()).locus()
     files = write_locus_plots(steps, tmp_path)
     assert [f.name for f in files] == [f"locus_step_{k}.png" for k in (1, 2, 3)]
     for f in files:
@@ -27,7 +27,7 @@ def test_plot_shows_every_singularity(tmp_path):
     matplotlib.use("Agg")
     from booster_sym.plots import plot_locus_step
 
-    st = successive_locus(builtin_vehicle().values())[1]
+    st = BoosterModel(builtin_vehicle()).locus()[1]
     ax = plot_locus_step(st)
     xs = np.concatenate([line.get_xdata() for line in ax.get_lines()
                          if line.get_marker() == "x"])
@@ -48,3 +48,76 @@ def test_cli_locus_rigid_vehicle_is_an_input_error(tmp_path, capsys):
     assert main(["locus", str(rigid), "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert "no bending modes" in err and len(err.strip().splitlines()) == 1
+
+
+def _bode_curves(monkeypatch, *args, **kw):
+    """Write a Bode plot and return its magnitude curves: label -> (w, dB)."""
+    import matplotlib.pyplot as plt
+
+    curves = {}
+    close = plt.close
+
+    def grab(fig=None):
+        if fig is not None and not isinstance(fig, str):
+            for line in fig.axes[0].get_lines():
+                if not line.get_label().startswith("_"):
+                    curves[line.get_label()] = (np.asarray(line.get_xdata()),
+                                                np.asarray(line.get_ydata()))
+        close(fig)
+
+    monkeypatch.setattr(plt, "close", grab)
+    path = write_bode_levels(*args, **kw)
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    return curves
+
+
+def test_bode_of_models_against_a_direct_evaluation(tmp_path, monkeypatch):
+    from booster_sym.fullmodel import full_model
+    from booster_sym.roots import transfer
+
+    v = builtin_vehicle()
+    values = v.values()
+    full = BoosterModel(v, "full")
+    custom = full.with_level("full", assumptions=("aero", "thrust-coupling"))
+    curves = _bode_curves(monkeypatch, full, tmp_path / "b.png",
+                          [full, full.with_level("approximate"), custom])
+    assert list(curves) == ["full", "approximate", "aero + thrust-coupling"]
+    w, db = curves["full"]
+    assert w.min() == pytest.approx(0.1)
+    idx = np.linspace(0, len(w) - 1, 37).astype(int)
+    fm = full_model(v.n_modes, "delta", ())
+    ref = [20 * np.log10(abs(fm.transfer(values, 1j * x))) for x in w[idx]]
+    np.testing.assert_allclose(db[idx], ref, rtol=1e-10, atol=1e-10)
+    _, db = curves["approximate"]
+    ref = [20 * np.log10(abs(transfer(values, 1j * x, "approx"))) for x in w[idx]]
+    np.testing.assert_allclose(db[idx], ref, rtol=1e-10, atol=1e-10)
+    _, db = curves["aero + thrust-coupling"]
+    fm = full_model(v.n_modes, "delta", ("aero", "thrust-coupling"))
+    ref = [20 * np.log10(abs(fm.transfer(values, 1j * x))) for x in w[idx]]
+    np.testing.assert_allclose(db[idx], ref, rtol=1e-10, atol=1e-10)
+
+
+def test_bode_takes_a_vehicle_a_model_or_for_now_a_values_dict(tmp_path,
+                                                               monkeypatch):
+    v = builtin_vehicle()
+    by_vehicle = _bode_curves(monkeypatch, v, tmp_path / "v.png", title="t")
+    assert list(by_vehicle) == ["full", "simplified", "approximate"]
+    by_model = _bode_curves(monkeypatch, BoosterModel(v), tmp_path / "m.png")
+    with pytest.warns(DeprecationWarning, match="values dict"):
+        by_dict = _bode_curves(monkeypatch, v.values(), tmp_path / "d.png")
+    for other in (by_model, by_dict):
+        assert list(other) == list(by_vehicle)
+        for k, (w, db) in by_vehicle.items():
+            np.testing.assert_array_equal(other[k][0], w)
+            np.testing.assert_array_equal(other[k][1], db)
+    named = _bode_curves(monkeypatch, v, tmp_path / "n.png", ["full", "aero"])
+    assert list(named) == ["full", "aero alone"]
+
+
+def test_the_numeric_modules_do_not_import_matplotlib():
+    import subprocess
+    import sys
+
+    code = ("import sys, booster_sym.plots, booster_sym.compare, booster_sym.flight, "
+            "booster_sym.report_doc; assert 'matplotlib' not in sys.modules")
+    subprocess.run([sys.executable, "-c", code], check=True)
