@@ -21,6 +21,19 @@ def atomic_write(path: str | os.PathLike, write: Callable[[str], object]) -> Pat
 
     The file gets the permissions a plain ``open(path, "w")`` would give. On
     any error the temporary file is removed and ``path`` is untouched.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write; its directory must exist.
+    write : callable
+        ``write(tmp_name)`` writes the whole content to the file named
+        ``tmp_name`` (a string); its return value is ignored.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``, once it holds the new content.
     """
     target = Path(path)
     fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.",
@@ -37,5 +50,18 @@ def atomic_write(path: str | os.PathLike, write: Callable[[str], object]) -> Pat
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
-    """Write ``text`` (UTF-8) to ``path`` atomically."""
+    """Write ``text`` (UTF-8) to ``path`` atomically.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write; its directory must exist.
+    text : str
+        The whole new content.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``, once it holds ``text``.
+    """
     return atomic_write(path, lambda tmp: Path(tmp).write_text(text, "utf-8"))

@@ -96,7 +96,15 @@ ASSUMPTIONS: tuple[Assumption, ...] = (
 def assumption(name: str) -> Assumption:
     """Look an assumption up by name.
 
-    Names: ``aero``, ``thrust-coupling``, ``nozzle-coupling``.
+    Parameters
+    ----------
+    name : str
+        One of ``aero``, ``thrust-coupling``, ``nozzle-coupling``.
+
+    Returns
+    -------
+    Assumption
+        The entry of :data:`ASSUMPTIONS` with that name.
 
     Raises
     ------

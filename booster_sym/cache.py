@@ -183,6 +183,7 @@ class CacheInfo:
     Attributes
     ----------
     directory : pathlib.Path
+        The cache directory (:func:`cache_dir`).
     engine : str
         The current engine hash; entries of other hashes are stale.
     entries : tuple of (str, int, bool)
@@ -199,7 +200,15 @@ class CacheInfo:
         return sum(size for _, size, _ in self.entries)
 
     def as_text(self) -> str:
-        """Readable summary, one line per entry."""
+        """Readable summary, one line per entry.
+
+        Returns
+        -------
+        str
+            The cache directory, the engine hash and the entry count and
+            total size, then each entry's file name and size in bytes, marked
+            ``(stale)`` when it was built under another engine hash.
+        """
         lines = [f"cache directory: {self.directory}",
                  f"engine hash:     {self.engine}",
                  f"entries:         {len(self.entries)} "

@@ -98,6 +98,8 @@ def mode_case(model: Model, i: int, form: str | None = None) -> ModeCase:
     Returns
     -------
     ModeCase
+        The case with the two ratios it is decided by, and a note where it is
+        undefined or the gyro slopes differ.
     """
     m = as_model(model, form)
     M = m.fig2(warn=False).modes[i - 1]
@@ -133,12 +135,14 @@ def mode_cases(model: Model, form: str | None = None) -> list[ModeCase]:
     Parameters
     ----------
     model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
     form : {"exact", "approx"}, optional
         Fig. 2 form of a value dict.
 
     Returns
     -------
     list of ModeCase
+        :func:`mode_case` of modes 1..n, in order.
     """
     m = as_model(model, form)
     return [mode_case(m, i) for i in range(1, m.n_modes + 1)]

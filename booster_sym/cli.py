@@ -6,7 +6,7 @@ Sub-commands
     Regenerate Equation Summary A-2 and the Fig. 2 relating functions from
     A-1; ``--check`` compares them with the printed paper and fails on any
     disagreement not recorded in ``booster_sym/paper/errata.toml``.
-``analyze [VEHICLE] [--model simplified|approximate] [--json] [--precision N]``
+``analyze [VEHICLE] [--level simplified|approximate|full] [--json] [--precision N]``
     Evaluate the Fig. 2 parameters, poles and zeros of a vehicle (default: the
     built-in example) and the successive root-locus steps of Summary 1.
 ``compare [VEHICLE] [--json]``
@@ -49,7 +49,12 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser (exposed for documentation and tests)."""
+    """The argument parser (exposed for documentation and tests).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     parser = _Parser(prog="booster-sym", description=(
         "Derive, check and evaluate the bending-mode coupling of a flexible "
         "booster after Hofmann & Kezer (MIT, 1962)."))
@@ -68,10 +73,12 @@ def build_parser() -> argparse.ArgumentParser:
     a = sub.add_parser("analyze", help="evaluate a vehicle")
     a.add_argument("vehicle", nargs="?", default=None,
                    help=_VEHICLE_HELP)
-    a.add_argument("--model", choices=("simplified", "approximate", "full"),
+    a.add_argument("--level", "--model", dest="level",
+                   choices=("simplified", "approximate", "full"),
                    default="simplified",
                    help="simplified = exact A-2 (default); approximate = the "
-                        "paper's ≈ forms; full = the unsimplified A-1")
+                        "paper's ≈ forms; full = the unsimplified A-1 (--model "
+                        "is the old spelling)")
     a.add_argument("--input", choices=("delta", "delta_a"), default="delta",
                    help="full model only: nozzle angle (default) or actuator "
                         "output with the nozzle equation A1-9")
@@ -98,8 +105,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="python-control / scipy.signal / sympy.physics.control "
                         "module, JSON, or MATLAB .mat")
     e.add_argument("--out", required=True, metavar="FILE", help="file to write")
-    e.add_argument("--model", choices=("simplified", "approximate"),
-                   default="simplified")
+    e.add_argument("--level", "--model", dest="level",
+                   choices=("simplified", "approximate"),
+                   default="simplified",
+                   help="simplified = exact A-2 (default); approximate = the "
+                        "paper's ≈ forms (--model is the old spelling)")
 
     r = sub.add_parser("report", help="the whole analysis of a vehicle as HTML")
     r.add_argument("vehicle", nargs="?", default=None,
@@ -122,7 +132,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help=_VEHICLE_HELP)
     lo.add_argument("--out", default="locus", metavar="DIR",
                     help="directory for the PNG files (default ./locus)")
-    lo.add_argument("--model", choices=("simplified", "approximate"),
+    lo.add_argument("--level", "--model", dest="level",
+                    choices=("simplified", "approximate"),
                     default="simplified")
     ca = sub.add_parser("cache", help="the disk cache of compiled models")
     ca.add_argument("action", choices=("info", "clear"),
@@ -207,7 +218,7 @@ def _analyze(args: argparse.Namespace) -> int:
     if args.precision is not None and not 16 <= args.precision <= 1000:
         raise _InputError("--precision", "must be between 16 and 1000 digits")
     vehicle = _vehicle(args.vehicle)
-    if args.model == "full":
+    if args.level == "full":
         from booster_sym.report import full_json, full_text
 
         if args.precision is not None:
@@ -221,14 +232,14 @@ def _analyze(args: argparse.Namespace) -> int:
         _emit(text)
         return EXIT_OK
     if args.input != "delta":
-        raise _InputError("--input", "delta_a needs --model full")
+        raise _InputError("--input", "delta_a needs --level full")
     if args.output != "delta_c2":
-        raise _InputError("--output", "gyro outputs need --model full")
+        raise _InputError("--output", "gyro outputs need --level full")
     if args.json:
         text = _with_warnings(lambda: json.dumps(
-            analyze_json(vehicle, args.model, args.precision), indent=2))
+            analyze_json(vehicle, args.level, args.precision), indent=2))
     else:
-        text = _with_warnings(lambda: analyze_text(vehicle, args.model,
+        text = _with_warnings(lambda: analyze_text(vehicle, args.level,
                                                    args.precision))
     _emit(text)
     return EXIT_OK
@@ -254,11 +265,11 @@ def _compare(args: argparse.Namespace) -> int:
 
 def _export(args: argparse.Namespace) -> int:
     from booster_sym.export import write_export
-    from booster_sym.numeric import MODELS
+    from booster_sym.model import BoosterModel
 
     vehicle = _vehicle(args.vehicle)
-    path = _with_warnings(lambda: write_export(vehicle, args.format, args.out,
-                                               MODELS[args.model]))
+    path = _with_warnings(lambda: write_export(BoosterModel(vehicle, args.level),
+                                               args.format, args.out))
     print(path)
     return EXIT_OK
 
@@ -312,7 +323,7 @@ def _locus(args: argparse.Namespace) -> int:
     vehicle = _vehicle(args.vehicle)
     if vehicle.n_modes == 0:
         raise _InputError("modes", f"{vehicle.path} has no bending modes to add")
-    steps = _with_warnings(lambda: BoosterModel(vehicle, args.model).locus())
+    steps = _with_warnings(lambda: BoosterModel(vehicle, args.level).locus())
     for path in write_locus_plots(steps, args.out):
         print(path)
     return EXIT_OK
@@ -324,7 +335,18 @@ class _InputError(Exception):
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit code."""
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit code: 0 success, 1 a failed check or tool, 2 bad input.
+    """
     from booster_sym.vehicle import VehicleError
 
     args = build_parser().parse_args(argv)

@@ -37,7 +37,22 @@ __all__ = ["Compensator", "closed_loop_poles", "open_loop", "margins",
 
 @dataclass(frozen=True)
 class Compensator:
-    """``(PF)_c2 = N(p)/D(p)``; coefficients constant first, degree <= 2."""
+    """``(PF)_c2 = N(p)/D(p)``; coefficients constant first, degree <= 2.
+
+    Attributes
+    ----------
+    num : tuple of float
+        Coefficients of ``N(p)``, constant first (the coefficient of ``p^k``
+        in s^k); default ``(1.0,)``.
+    den : tuple of float
+        Coefficients of ``D(p)``, constant first, not all zero; default
+        ``(1.0,)``.
+
+    Raises
+    ------
+    ValueError
+        If either polynomial has degree above 2, or the denominator is zero.
+    """
 
     num: tuple[float, ...] = (1.0,)
     den: tuple[float, ...] = (1.0,)
@@ -48,11 +63,30 @@ class Compensator:
                              "non-zero denominator")
 
     def __call__(self, pv: complex) -> complex:
+        """``N(pv)/D(pv)``, at a point or elementwise over an array of points."""
         return (np.polyval(self.num[::-1], pv) / np.polyval(self.den[::-1], pv))
 
 
 def second_order_low_pass(omega: float, zeta: float = 0.5) -> Compensator:
-    """``1/(1 + 2 zeta p/omega + p^2/omega^2)``, the low pass of Fig. 6."""
+    """``1/(1 + 2 zeta p/omega + p^2/omega^2)``, the low pass of Fig. 6.
+
+    Parameters
+    ----------
+    omega : float
+        Undamped natural frequency of the filter (rad/s), positive.
+    zeta : float, default 0.5
+        Damping ratio, nonnegative.
+
+    Returns
+    -------
+    Compensator
+        Unit gain at ``p = 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``omega <= 0`` or ``zeta < 0``.
+    """
     if omega <= 0 or zeta < 0:
         raise ValueError("omega must be > 0 and zeta >= 0")
     return Compensator((1.0,), (1.0, 2 * zeta / omega, 1 / omega**2))
@@ -77,15 +111,21 @@ def open_loop(model: Model, pv: complex | np.ndarray, S_oc: float = 1.0,
     model : BoosterModel or mapping
         The vehicle (simplified or approximate level), or its value dict.
     pv : complex or array_like
-    S_oc : float
+        Value(s) of the Laplace variable ``p`` (1/s), e.g. ``1j * omega``.
+    S_oc : float, default 1.0
+        Orientation-loop sensitivity (the loop gain).
     c2 : Compensator, optional
-    actuator : {"nozzle", "lag"}
+        Forward compensation ``(PF)_c2``; default 1.
+    actuator : {"nozzle", "lag"}, default "nozzle"
+        Second-order nozzle-actuator (Fig. 2) or a first-order lag.
     form : {"exact", "approx"}, optional
         Fig. 2 form of a value dict.
 
     Returns
     -------
     complex or numpy.ndarray
+        ``(PF)_bcs(pv)``, dimensionless; an array of the shape of ``pv`` for
+        an array.
     """
     m = as_model(model, form)
     c2 = c2 or Compensator()
@@ -147,6 +187,22 @@ def margins(model: Model, S_oc: float,
     Uses :func:`control.stability_margins` on a frequency-response data model
     of ``(PF)_bcs`` on a grid dense around every bending mode.
 
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict.
+    S_oc : float
+        Orientation-loop sensitivity (the loop gain).
+    c2 : Compensator, optional
+        Forward compensation ``(PF)_c2``; default 1.
+    actuator : {"nozzle", "lag"}, default "nozzle"
+        Second-order nozzle-actuator (Fig. 2) or a first-order lag.
+    omega : sequence of float, optional
+        Frequencies (rad/s) of the response; default the model's
+        :meth:`~booster_sym.model.BoosterModel.frequency_grid`.
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
     Returns
     -------
     dict
@@ -157,13 +213,7 @@ def margins(model: Model, S_oc: float,
     import control
 
     m = as_model(model, form)
-    if omega is None:
-        marks = [float(x) for x in m.mode_array("omega")]
-        top = max(marks + [m.constant("omega_n"), 10.0])
-        base = np.geomspace(0.05, 20 * top, 2000)
-        dense = [np.linspace(0.9 * w, 1.1 * w, 400) for w in marks]
-        omega = np.unique(np.concatenate([base, *dense]))
-    w = np.asarray(omega, dtype=float)
+    w = m.frequency_grid() if omega is None else np.asarray(omega, dtype=float)
     h = open_loop(m, 1j * w, S_oc, c2, actuator)
     frd = control.FrequencyResponseData(h, w)
     gm, pm, _, wpc, wgc, _ = control.stability_margins(frd, returnall=False)

@@ -53,6 +53,13 @@ class CompiledFig2:
         Base names of the mode constants (``omega, zeta, phi_g, ...``).
     rigid_outputs, mode_outputs : tuple of str
         Names of the returned quantities, in order.
+    rigid : callable
+        ``rigid(*booster)`` returns the tuple of :attr:`rigid_outputs`: the
+        rigid-body Fig. 2 parameters and path coefficients.
+    mode : callable
+        ``mode(*booster, *mode_constants)`` returns the tuple of
+        :attr:`mode_outputs` of one mode; broadcast over arrays of the mode
+        constants it serves every mode at once.
     """
 
     form: str
@@ -70,11 +77,13 @@ def fig2(form: str = "exact") -> CompiledFig2:
 
     Parameters
     ----------
-    form : {"exact", "approx"}
+    form : {"exact", "approx"}, default "exact"
+        The Fig. 2 form: read off A-2, or the paper's approximate forms.
 
     Returns
     -------
     CompiledFig2
+        The loaded model; the same object for the same ``form``.
     """
     if form not in FORMS:
         raise ValueError(f"form must be 'exact' or 'approx', got {form!r}")
@@ -97,8 +106,12 @@ class CompiledFull:
     Attributes
     ----------
     n_modes : int
+        Number of bending modes.
     input, output : str
+        The input (``"delta"`` or ``"delta_a"``) and output (``"delta_c2"``,
+        ``"theta_dot_rg"`` or ``"theta_dot_ig"``) variables.
     assumptions : tuple of str
+        Sorted names of the assumptions applied (empty: the full A-1).
     arguments : tuple of str
         Names of the arguments of :attr:`matrices` (glossary names).
     states : tuple of str
@@ -107,6 +120,10 @@ class CompiledFull:
         Equation labels (before the output row).
     size : int
         Matrix size ``len(rows) + 1``.
+    matrices : callable
+        ``matrices(*arguments)`` returns the ``3 * size * size`` matrix
+        entries flat (row-major, the constant coefficient matrix first, then
+        those of ``p`` and ``p^2``).
     """
 
     n_modes: int
@@ -128,14 +145,18 @@ def full(n: int, input: str = "delta", assumptions: Iterable[str] = (),
     Parameters
     ----------
     n : int
-    input : {"delta", "delta_a"}
-    assumptions : tuple of str
+        Number of bending modes.
+    input : {"delta", "delta_a"}, default "delta"
+        The input: the nozzle deflection, or the actuator output.
+    assumptions : tuple of str, default ()
         Sorted assumption names applied (none: the unsimplified A-1).
-    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}
+    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}, default "delta_c2"
+        The output: the booster feedback ``delta_c''``, or one gyro's rate.
 
     Returns
     -------
     CompiledFull
+        The loaded matrices; the same object for the same arguments.
     """
     names = tuple(sorted(assumptions))
 

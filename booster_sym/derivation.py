@@ -49,10 +49,11 @@ ALL_ASSUMPTIONS: tuple[str, ...] = tuple(sorted(a.name for a in ASSUMPTIONS))
 
 RIGID_OUTPUTS = ("S_theta", "omega_z0_sq", "I_E", "rigid_num0", "rigid_num1",
                  "rigid_num2", "rigid_den0", "nozzle_den0", "nozzle_den1",
-                 "nozzle_den2")
+                 "nozzle_den2", "nozzle_num0", "nozzle_num1", "nozzle_num2")
 """What the compiled rigid-body function returns, in order: the Fig. 2
 parameters, ``p^2 theta_bar/delta`` as numerator coefficients (constant first)
-over a constant, and the denominator of ``(PF)_n`` (constant first)."""
+over a constant, and the denominator and numerator of ``(PF)_n`` (constant
+first)."""
 
 MODE_OUTPUTS = ("a_bar", "l", "omega_z_sq", "S_q", "num0", "num1", "num2",
                 "den0", "den1", "den2")
@@ -141,6 +142,16 @@ class Derivation:
     def relating_form(self, form: str) -> RelatingFunctions:
         """The Fig. 2 relating functions in ``form`` ("exact" or "approx").
 
+        Parameters
+        ----------
+        form : {"exact", "approx"}
+            Read off A-2, or the paper's approximate (≈) forms.
+
+        Returns
+        -------
+        RelatingFunctions
+            The relating functions for this derivation's ``n`` modes.
+
         Raises
         ------
         ValueError
@@ -160,11 +171,33 @@ class Derivation:
         return successive(self.n)
 
     def fig2_source(self) -> str:
-        """Python source of the compiled Fig. 2 model (:func:`fig2_source`)."""
+        """Python source of the compiled Fig. 2 model (:func:`fig2_source`).
+
+        Returns
+        -------
+        str
+            The module source for this derivation's form (independent of
+            ``n``: one generic mode serves every mode).
+        """
         return fig2_source(self.form)
 
     def full_source(self, input: str = "delta", output: str = "delta_c2") -> str:
-        """Python source of the compiled A-1 matrices (:func:`full_source`)."""
+        """Python source of the compiled A-1 matrices (:func:`full_source`).
+
+        Parameters
+        ----------
+        input : {"delta", "delta_a"}, default "delta"
+            The input: the nozzle deflection, or the actuator output (the
+            nozzle equation A1-9 is then kept).
+        output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}, default "delta_c2"
+            The output: the booster feedback ``delta_c''`` of Eq. 1-1, or one
+            gyro's sensed rate.
+
+        Returns
+        -------
+        str
+            The module source for this derivation's ``n`` and assumptions.
+        """
         return full_source(self.n, input, self.assumptions, output)
 
 
@@ -231,11 +264,13 @@ def fig2_source(form: str = "exact") -> str:
 
     Parameters
     ----------
-    form : {"exact", "approx"}
+    form : {"exact", "approx"}, default "exact"
+        The Fig. 2 form compiled (:func:`relating_functions`).
 
     Returns
     -------
     str
+        Python module source: plain arithmetic, no imports.
     """
     rf = relating_functions(1, form)
     booster = _booster_args()
@@ -247,10 +282,12 @@ def fig2_source(form: str = "exact") -> str:
     rden = polynomial_coefficients(den)
     if len(rnum) != 3 or len(rden) != 1:
         raise ValueError("p^2 theta_bar/delta is not (a + b p + c p^2)/d")
-    nden = polynomial_coefficients(sp.fraction(sp.cancel(rf.PF_n))[1])
-    if len(nden) != 3:
-        raise ValueError("(PF)_n is not second order")
-    rigid = [rf.S_theta, rf.omega_z0_sq, rf.I_E, *rnum, *rden, *nden]
+    pnum, pden = sp.fraction(sp.cancel(rf.PF_n))
+    nden, nnum = polynomial_coefficients(pden), polynomial_coefficients(pnum)
+    if len(nden) != 3 or len(nnum) > 3:
+        raise ValueError("(PF)_n is not (at most second order)/(second order)")
+    nnum += [sp.Integer(0)] * (3 - len(nnum))
+    rigid = [rf.S_theta, rf.omega_z0_sq, rf.I_E, *rnum, *rden, *nden, *nnum]
     qnum, qden = sp.fraction(sp.cancel(M.RF))
     mnum, mden = polynomial_coefficients(qnum), polynomial_coefficients(qden)
     mnum += [sp.Integer(0)] * (3 - len(mnum))
@@ -292,12 +329,26 @@ def full_matrices(n: int, input: str = "delta",
                   ) -> tuple[list, tuple[str, ...], tuple[str, ...]]:
     """The symbolic Rosenbrock coefficient matrices of the (partly) unsimplified A-1.
 
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+    input : {"delta", "delta_a"}, default "delta"
+        The input variable.
+    assumptions : iterable of str, default ()
+        Names of the assumptions applied after elimination (none: the full
+        A-1).
+    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}, default "delta_c2"
+        The output variable.
+
     Returns
     -------
     R : nested list, 3 x (N+1) x (N+1)
         ``R[k][row][col]``, constant first; the last row is the output, the
         last column the input (residual form).
     states : tuple of str
+        The motion variables of the columns before the input
+        (``a_z, alpha, theta, q_1 .. q_n`` and, for ``delta_a``, ``delta``).
     rows : tuple of str
         Equation labels.
     """
@@ -349,13 +400,21 @@ def full_source(n: int, input: str = "delta", assumptions: Iterable[str] = (),
     Parameters
     ----------
     n : int
-    input : {"delta", "delta_a"}
-    assumptions : iterable of str
-    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}
+        Number of bending modes.
+    input : {"delta", "delta_a"}, default "delta"
+        The input: the nozzle deflection, or the actuator output (the nozzle
+        equation A1-9 is then kept).
+    assumptions : iterable of str, default ()
+        Names of the assumptions applied after elimination (none: the full
+        A-1).
+    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}, default "delta_c2"
+        The output: the booster feedback ``delta_c''`` of Eq. 1-1, or one
+        gyro's sensed rate.
 
     Returns
     -------
     str
+        Python module source: plain arithmetic, no imports.
     """
     R, states, rows = full_matrices(n, input, assumptions, output)
     flat = [sp.sympify(e) for k in range(3) for row in R[k] for e in row]

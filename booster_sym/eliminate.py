@@ -75,6 +75,29 @@ def reduce_nozzle(summary: EquationSummary, rigid_force: str = "A1-1",
     then ``theta`` solved from the (simplified) moment equation. Valid only
     once the assumptions have decoupled the rigid body from the bending modes:
     it raises if either equation still contains another motion variable.
+
+    Parameters
+    ----------
+    summary : EquationSummary
+        A-1 after :func:`eliminate` and the assumptions.
+    rigid_force : str, default "A1-1"
+        Label of the normal force equation (solved for ``a_z``).
+    rigid_moment : str, default "A1-3"
+        Label of the moment equation (solved for ``theta``).
+    nozzle : str, default "A1-9"
+        Label of the nozzle moment equation to reduce.
+
+    Returns
+    -------
+    EquationSummary
+        ``summary`` with the nozzle equation collected in ``delta`` (the
+        printed A2-5), the substitution recorded in its history.
+
+    Raises
+    ------
+    ValueError
+        If the force equation couples ``a_z`` to anything but ``theta`` and
+        ``delta``, or the moment equation ``theta`` to anything but ``delta``.
     """
     s = booster_symbols()
     a_z, theta, delta = s["a_z"], s["theta"], s["delta"]
@@ -103,7 +126,24 @@ A2_LABELS = {"A1-1": "A2-1", "A1-2": "A2-2", "A1-3": "A2-3", "A1-9": "A2-5",
 
 
 def a2_label(a1_label: str) -> str:
-    """The A-2 label of an A-1 equation (``A1-8_i`` becomes ``A2-4_i``)."""
+    """The A-2 label of an A-1 equation (``A1-8_i`` becomes ``A2-4_i``).
+
+    Parameters
+    ----------
+    a1_label : str
+        ``"A1-1"``, ``"A1-2"``, ``"A1-3"``, ``"A1-8_i"``, ``"A1-9"`` or one of
+        the ``"A1-10.*"`` sensor equations.
+
+    Returns
+    -------
+    str
+        The label in Equation Summary A-2 (see :data:`A2_LABELS`).
+
+    Raises
+    ------
+    KeyError
+        For a label with no A-2 counterpart (the eliminated definitions).
+    """
     if a1_label.startswith("A1-8_"):
         return "A2-4_" + a1_label.split("_", 1)[1]
     return A2_LABELS[a1_label]

@@ -49,7 +49,15 @@ __all__ = [
 
 
 def booster_symbols() -> dict[str, sp.Symbol]:
-    """The booster, nozzle, aero and variable symbols used by A-1, by name."""
+    """The booster, nozzle, aero and variable symbols used by A-1, by name.
+
+    Returns
+    -------
+    dict of str to sympy.Symbol
+        The constants ``T`` ... ``g_cos_beta`` and the motion variables
+        ``a_z`` ... ``theta_dot_ig``, keyed by glossary name; the mode symbols
+        are not included (:func:`booster_sym.symbols.modes`).
+    """
     names = ("T m I l_g m_n l_n I_n omega_n zeta_n SR_rd CNa_qS CD_qS l_p V a_x "
              "g_cos_beta a_z alpha theta theta_bar v w u_g psi_g delta delta_a "
              "theta_dot_rg theta_dot_ig").split()
@@ -57,13 +65,31 @@ def booster_symbols() -> dict[str, sp.Symbol]:
 
 
 def I_E_expr() -> sp.Expr:
-    """``I_E = I_n + m_n l_n l_g`` (glossary)."""
+    """``I_E = I_n + m_n l_n l_g`` (glossary).
+
+    Returns
+    -------
+    sympy.Expr
+        The nozzle's moment of inertia about the booster centre of mass as it
+        enters A-1 (kg m^2).
+    """
     s = booster_symbols()
     return s["I_n"] + s["m_n"] * s["l_n"] * s["l_g"]
 
 
 def l_i_expr(M: ModeSymbols) -> sp.Expr:
-    """``l_i = l_n phi_gi - (I_n / m_n) lambda_gi`` (glossary)."""
+    """``l_i = l_n phi_gi - (I_n / m_n) lambda_gi`` (glossary).
+
+    Parameters
+    ----------
+    M : ModeSymbols
+        The symbols of bending mode ``i``.
+
+    Returns
+    -------
+    sympy.Expr
+        The length ``l_i`` (m) of the nozzle-inertia coupling of mode ``i``.
+    """
     s = booster_symbols()
     return s["l_n"] * M.phi_g - s["I_n"] / s["m_n"] * M.lambda_g
 
@@ -99,7 +125,13 @@ class Term:
         return self.coeff * self.var
 
     def bending_mode(self) -> int | None:
-        """Mode number if the term multiplies a bending coordinate ``q_i``."""
+        """Mode number if the term multiplies a bending coordinate ``q_i``.
+
+        Returns
+        -------
+        int or None
+            ``i`` for a term in ``q_i``, None for any other variable.
+        """
         name = self.var.name
         if name.startswith("q_") and name[2:].isdigit():
             return int(name[2:])
@@ -153,20 +185,55 @@ class Equation:
         return tuple(seen)
 
     def coefficient(self, var: sp.Symbol) -> sp.Expr:
-        """Total residual coefficient of ``var`` (zero if absent)."""
+        """Total residual coefficient of ``var`` (zero if absent).
+
+        Parameters
+        ----------
+        var : sympy.Symbol
+            A motion variable.
+
+        Returns
+        -------
+        sympy.Expr
+            The sum of the coefficients of ``var`` in :attr:`terms` (right side
+            negated), not simplified.
+        """
         return sp.Add(*(t.coeff for t in self.terms if t.var == var))
 
     def coefficients(self) -> dict[sp.Symbol, sp.Expr]:
-        """Residual coefficient of every variable, ``sum(c * var) = 0``."""
+        """Residual coefficient of every variable, ``sum(c * var) = 0``.
+
+        Returns
+        -------
+        dict of sympy.Symbol to sympy.Expr
+            :meth:`coefficient` of each of :attr:`variables`, in their order.
+        """
         return {v: self.coefficient(v) for v in self.variables}
 
     def as_eq(self) -> sp.Eq:
-        """The equation as ``sympy.Eq`` with the sides as printed."""
+        """The equation as ``sympy.Eq`` with the sides as printed.
+
+        Returns
+        -------
+        sympy.Eq
+            Unevaluated ``Eq(sum(lhs), sum(rhs))``.
+        """
         return sp.Eq(sp.Add(*(t.expr for t in self.lhs)),
                      sp.Add(*(t.expr for t in self.rhs)), evaluate=False)
 
     def solved(self, var: sp.Symbol) -> tuple[Term, ...]:
         """Terms of the expansion ``var = sum(...)`` obtained from this equation.
+
+        Parameters
+        ----------
+        var : sympy.Symbol
+            The variable to solve for.
+
+        Returns
+        -------
+        tuple of Term
+            The other terms, each coefficient divided by minus the coefficient
+            of ``var`` and cancelled; origins are kept.
 
         Raises
         ------
@@ -185,6 +252,16 @@ class Equation:
         Coefficients are cancelled to a polynomial ratio and collected in ``p``;
         merged terms carry the union of their origins. Terms whose coefficient
         is zero are removed.
+
+        Parameters
+        ----------
+        principal : sympy.Symbol, optional
+            The variable kept on the left side; default :meth:`principal`.
+
+        Returns
+        -------
+        Equation
+            A copy with one term per variable.
         """
         principal = principal if principal is not None else self.principal()
         lhs: list[Term] = []
@@ -202,13 +279,35 @@ class Equation:
         return replace(self, lhs=tuple(lhs), rhs=tuple(rhs))
 
     def principal(self) -> sp.Symbol:
-        """The variable the equation is 'for': the first one on the left side."""
+        """The variable the equation is 'for': the first one on the left side.
+
+        Returns
+        -------
+        sympy.Symbol
+            :attr:`defines` for a definition, otherwise the variable of the
+            first left-side term.
+        """
         if self.defines is not None:
             return self.defines
         return self.lhs[0].var
 
     def substituted(self, var: sp.Symbol, expansion: Iterable[Term]) -> Equation:
-        """Replace every term in ``var`` by ``coeff * expansion`` (tags merged)."""
+        """Replace every term in ``var`` by ``coeff * expansion`` (tags merged).
+
+        Parameters
+        ----------
+        var : sympy.Symbol
+            The variable to eliminate.
+        expansion : iterable of Term
+            The terms of ``var = sum(expansion)``, e.g. from :meth:`solved`.
+
+        Returns
+        -------
+        Equation
+            A copy in which each term ``c * var`` becomes the terms
+            ``c * e.coeff * e.var``, tagged with both origins and
+            ``via:<var>``.
+        """
         expansion = tuple(expansion)
 
         def expand_side(side: tuple[Term, ...]) -> tuple[Term, ...]:
@@ -225,7 +324,18 @@ class Equation:
         return replace(self, lhs=expand_side(self.lhs), rhs=expand_side(self.rhs))
 
     def without(self, dropped: Iterable[Term]) -> Equation:
-        """The equation without the given terms (compared by equality)."""
+        """The equation without the given terms (compared by equality).
+
+        Parameters
+        ----------
+        dropped : iterable of Term
+            Terms to remove from either side.
+
+        Returns
+        -------
+        Equation
+            A copy without them.
+        """
         drop = list(dropped)
         return replace(self, lhs=tuple(t for t in self.lhs if t not in drop),
                        rhs=tuple(t for t in self.rhs if t not in drop))
@@ -270,7 +380,13 @@ class EquationSummary:
         return iter(self.equations)
 
     def as_dict(self) -> Mapping[str, sp.Eq]:
-        """``{label: sympy.Eq}``."""
+        """``{label: sympy.Eq}``.
+
+        Returns
+        -------
+        dict of str to sympy.Eq
+            :meth:`Equation.as_eq` of every equation, in order.
+        """
         return {e.label: e.as_eq() for e in self.equations}
 
 

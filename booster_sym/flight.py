@@ -44,7 +44,41 @@ __all__ = ["FlightRow", "flight_models", "flight_row", "sweep", "worst_cases",
 
 @dataclass(frozen=True)
 class FlightRow:
-    """Errors of the simplified and approximate levels at one flight time."""
+    """Errors of the simplified and approximate levels at one flight time.
+
+    Each ``*_simplified``/``*_approximate`` pair is the same error of the two
+    levels against the full model (Equation Summary A-1).
+
+    Attributes
+    ----------
+    t : float
+        Flight time, s.
+    Q : float
+        Dynamic pressure, Pa.
+    omega_1 : float
+        Natural frequency of the first bending mode, rad/s.
+    resonance : float
+        The first mode's resonance ``omega_1 sqrt(a_bar_1)`` (``a_bar_1`` of the
+        simplified level), rad/s: the centre of the band.
+    omega_z1 : float
+        The first mode's tail-wags-dog frequency ``omega_z1`` (simplified
+        level), rad/s; 0 where ``omega_z1^2 <= 0``.
+    pole_err_simplified, pole_err_approximate : float
+        Relative error of the first mode's upper pole against the nearest pole
+        of the full model.
+    hf_zero_err_simplified, hf_zero_err_approximate : float
+        Largest relative error of the zeros of ``delta_c''/delta`` with
+        ``|z| >= resonance/2``, each matched to a zero of the full model.
+    lf_gain_db_simplified, lf_gain_db_approximate : float
+        Largest gain difference in the rigid-body band :data:`LF_BAND`, dB.
+    rigid_pole : float
+        Largest magnitude of the full model's poles below ``resonance/2``
+        (the rigid-body poles), rad/s.
+    gain_db_simplified, gain_db_approximate : float
+        Largest gain difference in the band ``0.8 .. 1.25 x resonance``, dB.
+    phase_deg_simplified, phase_deg_approximate : float
+        Largest phase difference in the same band, deg.
+    """
 
     t: float
     Q: float
@@ -111,6 +145,7 @@ def flight_row(models: dict[str, BoosterModel], t: float, Q: float) -> FlightRow
     Returns
     -------
     FlightRow
+        The errors at time ``t``.
     """
     full = models["full"]
     zf, pf = full.zeros(), full.poles()  # once per vehicle
@@ -180,6 +215,7 @@ def worst_cases(rows: Sequence[FlightRow]) -> list[dict]:
     Parameters
     ----------
     rows : sequence of FlightRow
+        The sweep (:func:`sweep`), at least one row.
 
     Returns
     -------
@@ -202,6 +238,7 @@ def findings_markdown(rows: Sequence[FlightRow]) -> str:
     Parameters
     ----------
     rows : sequence of FlightRow
+        The sweep (:func:`sweep`), at least one row.
 
     Returns
     -------
@@ -282,6 +319,7 @@ def write_outputs(rows: Sequence[FlightRow], out_dir: Path,
     Parameters
     ----------
     rows : sequence of FlightRow
+        The sweep (:func:`sweep`), at least one row.
     out_dir : Path
         Directory of ``flight_sweep.csv`` and ``flight_errors.png``.
     note : Path, optional

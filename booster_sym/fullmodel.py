@@ -50,9 +50,12 @@ class FullModel:
     Attributes
     ----------
     n_modes : int
+        Number of bending modes.
     input : str
         ``"delta"`` or ``"delta_a"``.
     output : str
+        ``"delta_c2"`` (the loop signal ``delta_c''``), ``"theta_dot_rg"`` or
+        ``"theta_dot_ig"``.
     assumptions : tuple of str
         Assumptions applied (none: the unsimplified A-1).
     states : tuple of str
@@ -76,6 +79,18 @@ class FullModel:
         """All Rosenbrock coefficients, shape ``(3, size, size) + batch shape``.
 
         Values may be arrays (broadcast together); nothing is removed.
+
+        Parameters
+        ----------
+        values : mapping of str to float or array_like
+            The vehicle constants by glossary name (SI units); every name of
+            :attr:`arguments` must be present.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``R[k, row, col]``, the coefficient of ``p^k`` (constant first);
+            the last row is the output, the last column the input.
         """
         c = self._compiled
         args = [np.asarray(values[a], dtype=float) for a in c.arguments]
@@ -92,6 +107,17 @@ class FullModel:
         Row/column ``N`` are the output row and the input column. Where
         ``alpha`` enters no equation but A1-2 (no aerodynamics), ``alpha``
         and A1-2 are removed: ``alpha`` is then an output only.
+
+        Parameters
+        ----------
+        values : mapping of str to float
+            The vehicle constants by glossary name (SI units), as from
+            :meth:`booster_sym.vehicle.Vehicle.values`.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``R[k]``, the coefficient matrix of ``p^k``, for ``k = 0, 1, 2``.
         """
         R = self.raw_matrices(values)
         ia, ir = self.states.index("alpha"), self.rows.index("A1-2")
@@ -104,7 +130,21 @@ class FullModel:
         return R
 
     def transfer(self, values: Mapping[str, float], pv: complex) -> complex:
-        """``y/u`` at the complex point ``pv`` (by a linear solve)."""
+        """``y/u`` at the complex point ``pv`` (by a linear solve).
+
+        Parameters
+        ----------
+        values : mapping of str to float
+            The vehicle constants by glossary name (SI units), as from
+            :meth:`booster_sym.vehicle.Vehicle.values`.
+        pv : complex
+            The value of the Laplace variable ``p`` (1/s).
+
+        Returns
+        -------
+        complex
+            The transfer function ``output/input`` at ``pv``.
+        """
         R = self.system_matrix(values)
         S = R[0] + pv * R[1] + pv * pv * R[2]
         M, b = S[:-1, :-1], -S[:-1, -1]
@@ -113,7 +153,20 @@ class FullModel:
         return complex(c @ x + d)
 
     def zeros_poles(self, values: Mapping[str, float]) -> tuple[Zeros, Zeros]:
-        """Zeros and poles of ``y/u`` as :class:`booster_sym.roots.Zeros`."""
+        """Zeros and poles of ``y/u`` as :class:`booster_sym.roots.Zeros`.
+
+        Parameters
+        ----------
+        values : mapping of str to float
+            The vehicle constants by glossary name (SI units), as from
+            :meth:`booster_sym.vehicle.Vehicle.values`.
+
+        Returns
+        -------
+        zeros, poles : Zeros
+            The finite zeros (roots of the Rosenbrock matrix) and poles (roots
+            of ``det M``) in rad/s, with their backward errors.
+        """
         R = self.system_matrix(values)
         w = reference_frequency(values, count_modes(values))
         z, zr, _ = matrix_polynomial_roots(R, w)
@@ -142,6 +195,7 @@ def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
     Returns
     -------
     FullModel
+        The compiled model; the same object for the same arguments.
     """
     if input not in INPUTS:
         raise ValueError(f"input must be one of {INPUTS}, got {input!r}")
@@ -159,6 +213,24 @@ def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
 def full_zeros_poles(values: Mapping[str, float], input: str = "delta",
                      assumptions: Iterable[str] = (), output: str = "delta_c2"
                      ) -> tuple[Zeros, Zeros]:
-    """Zeros and poles of ``output/input`` of the (partly) unsimplified model."""
+    """Zeros and poles of ``output/input`` of the (partly) unsimplified model.
+
+    Parameters
+    ----------
+    values : mapping of str to float
+        The vehicle constants by glossary name (SI units); the number of modes
+        is read from the ``omega_i`` keys.
+    input : {"delta", "delta_a"}, default "delta"
+        Nozzle angle input, or actuator output with the nozzle equation A1-9.
+    assumptions : iterable of str, default ()
+        Names of assumptions to apply; none gives the unsimplified A-1.
+    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}, default "delta_c2"
+        The loop signal ``delta_c''`` or one gyro output.
+
+    Returns
+    -------
+    zeros, poles : Zeros
+        As :meth:`FullModel.zeros_poles`.
+    """
     n = count_modes(values)
     return full_model(n, input, tuple(sorted(assumptions)), output).zeros_poles(values)

@@ -113,7 +113,6 @@ import io
 import math
 import os
 import textwrap
-import tomllib
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from functools import cache
@@ -121,8 +120,9 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
+import tomli_w
 
-from booster_sym.vehicle import AERO_KEYS, MODE_KEYS, Vehicle, vehicle_from_dict
+from booster_sym.vehicle import MODE_KEYS, Vehicle, vehicle_from_dict
 
 __all__ = [
     "GreensiteAssumptions",
@@ -584,95 +584,70 @@ _UNITS = {
     "lambda_rg": "1/m",
     "lambda_ig": "1/m",
 }
-_BOOSTER_ORDER = (
-    "T", "m", "I", "l_g", "m_n", "l_n", "I_n", "omega_n", "zeta_n", "SR_rd",
-)  # fmt: skip
 
 
-def _toml_float(value: float) -> str:
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"cannot write a non-finite number {value!r}")
-    return repr(value)
+def _units_comment() -> list[str]:
+    """The unit of every key, as comment lines (TOML keeps no inline comments)."""
+    keys = {key: f"modes.{key}" if key in MODE_KEYS else key for key in _UNITS}
+    width = max(map(len, keys.values()))
+    return ["Units (SI):"] + [f"  {keys[key]:<{width}}  {unit}"
+                              for key, unit in _UNITS.items()]
 
 
-def _toml_basic_string(text: str) -> str:
-    out = []
-    for ch in text:
-        if ch == "\\":
-            out.append("\\\\")
-        elif ch == '"':
-            out.append('\\"')
-        elif ch == "\n":
-            out.append("\\n")
-        elif ch == "\t":
-            out.append("\\t")
-        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
-            out.append(f"\\u{ord(ch):04x}")
-        else:
-            out.append(ch)
-    return '"' + "".join(out) + '"'
-
-
-def _toml_long_string(text: str, width: int = 76) -> str:
-    """A multi-line basic string with line-ending backslashes, if it round-trips."""
-    if any(ch in text for ch in '\\"\n\r\t') or "  " in text:
-        return _toml_basic_string(text)
-    lines = textwrap.wrap(text, width=width, break_long_words=False,
-                          break_on_hyphens=False)  # fmt: skip
-    candidate = '"""' + " \\\n".join(lines) + '"""'
-    if tomllib.loads("s = " + candidate)["s"] != text:
-        return _toml_basic_string(text)
-    return candidate
+def _check_finite(data: dict) -> None:
+    """Raise ``ValueError`` for a non-finite number (TOML would write ``nan``)."""
+    numbers = [v for v in data.values() if isinstance(v, float)]
+    numbers += [v for mode in data["modes"] for v in mode.values()]
+    for value in numbers:
+        if not math.isfinite(value):
+            raise ValueError(f"cannot write a non-finite number {value!r}")
 
 
 def vehicle_toml_text(vehicle: Vehicle, comment: str | None = None) -> str:
     """The TOML text of a vehicle file.
+
+    The document is ``tomli_w.dumps(vehicle.to_dict())`` after a ``#`` comment
+    header: ``comment`` (if given) and the unit of every key.
 
     Parameters
     ----------
     vehicle : Vehicle
         The vehicle; every number is written with ``repr`` (exact round trip).
     comment : str, optional
-        Text for a ``#`` comment header (one comment line per line).
+        Text for the ``#`` comment header (one comment line per line).
 
     Returns
     -------
     str
         A document :func:`~booster_sym.vehicle.load_vehicle` reads back to the
-        same values.
+        same values (``tomllib.loads`` of it equals ``vehicle.to_dict()``).
+
+    Raises
+    ------
+    ValueError
+        For a non-finite number.
     """
-    out: list[str] = []
+    data = vehicle.to_dict()
+    _check_finite(data)
+    header: list[str] = []
     if comment:
-        out += [f"# {line}".rstrip() for line in comment.splitlines()]
-        out.append("")
-    out.append(f"name = {_toml_basic_string(vehicle.name)}")
-    out.append(f"source = {_toml_long_string(vehicle.source)}")
-    out.append("")
-    for key in _BOOSTER_ORDER:
-        out.append(f"{key} = {_toml_float(getattr(vehicle, key))}  # {_UNITS[key]}")
-    out.append("")
-    for key in AERO_KEYS:
-        out.append(f"{key} = {_toml_float(vehicle.aero[key])}  # {_UNITS[key]}")
-    for mode in vehicle.modes:
-        out.append("")
-        out.append("[[modes]]")
-        for key in MODE_KEYS:
-            out.append(f"{key} = {_toml_float(getattr(mode, key))}  # {_UNITS[key]}")
-    return "\n".join(out) + "\n"
+        header += comment.splitlines() + [""]
+    header += _units_comment()
+    lines = [f"# {line}".rstrip() for line in header]
+    return "\n".join(lines) + "\n\n" + tomli_w.dumps(data)
 
 
 def write_vehicle_toml(
     vehicle: Vehicle, path: str | os.PathLike[str], comment: str | None = None
 ) -> Path:
-    """Write a vehicle as a TOML file (``tomllib`` has no writer).
+    r"""Write a vehicle as a TOML file (:func:`vehicle_toml_text`).
 
     Parameters
     ----------
     vehicle : Vehicle
         The vehicle.
     path : str or path-like
-        The file to write (UTF-8, ``\\n`` line ends).
+        The file to write (UTF-8, ``\n`` line ends).
     comment : str, optional
         Text for a ``#`` comment header.
 
@@ -734,6 +709,8 @@ def write_shipped_vehicles(
     return written
 
 
-if __name__ == "__main__":  # pragma: no cover - regeneration script
-    for written_path in write_shipped_vehicles():
+if __name__ == "__main__":  # regeneration script: python -m booster_sym.greensite [DIR]
+    import sys
+
+    for written_path in write_shipped_vehicles(*sys.argv[1:2]):
         print(written_path)

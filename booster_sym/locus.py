@@ -70,7 +70,38 @@ class Branch:
 
 @dataclass(frozen=True)
 class LocusStep:
-    """One root-locus operation of the successive factorization."""
+    """One root-locus operation of the successive factorization.
+
+    Attributes
+    ----------
+    mode : int
+        The mode added (the paper's ``j``).
+    included : tuple of int
+        The modes already included before the step.
+    K : float
+        The paper's gain ``K_j`` (every factor normalized to 1 at ``p = 0``).
+    k : float
+        The monic (Evans) gain ``k_j = K_j c_B/c_A``.
+    criterion : int
+        180 (the "180 deg criterion") if ``K > 0``, else 0, for the normalized
+        form.
+    criterion_monic : int
+        The same for the monic form and the sign of ``k``.
+    poles : numpy.ndarray
+        The open-loop poles, the roots of ``A_j``: the zeros found so far,
+        then the two poles of mode ``j`` (rad/s).
+    open_loop_zeros : numpy.ndarray
+        The roots of ``B_j`` (:func:`open_loop_zeros`), rad/s.
+    common : numpy.ndarray
+        Roots common to ``A_j`` and ``B_j`` (cancelled factors), which do not
+        move.
+    branches : tuple of Branch
+        One branch per open-loop pole, in the order of ``poles``.
+    t : numpy.ndarray
+        The accepted continuation parameters ``t = k/K_j``, from 0 to 1.
+    rejected_steps : int
+        Continuation steps that were halved because a root moved too far.
+    """
 
     mode: int
     included: tuple[int, ...]
@@ -87,7 +118,10 @@ class LocusStep:
 
     @property
     def zeros(self) -> np.ndarray:
-        """Finite zeros after the step (branch end points), sorted."""
+        """Finite zeros after the step (branch end points), sorted.
+
+        Sorted by (imag, real), in rad/s.
+        """
         z = np.array([b.end for b in self.branches if b.end is not None],
                      dtype=complex)
         return z[np.lexsort((z.real, np.round(z.imag, 12)))] if len(z) else z

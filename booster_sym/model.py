@@ -36,6 +36,7 @@ from typing import Any
 import numpy as np
 
 from booster_sym.numeric import MODELS, Fig2Values, numeric_model
+from booster_sym.vehicle import mode_key
 
 __all__ = ["BoosterModel", "Fig2Arrays", "LEVELS", "INPUTS", "OUTPUTS",
            "BOOSTER_KEYS", "AERO_KEYS", "MODE_KEYS", "ASSUMPTIONS", "mode_key",
@@ -79,23 +80,6 @@ def count_modes(values: Mapping[str, Any]) -> int:
     while mode_key("omega", n + 1) in values:
         n += 1
     return n
-
-
-def mode_key(name: str, i: int) -> str:
-    """The value key of mode ``i``'s constant ``name``, e.g. ``omega_2``.
-
-    Parameters
-    ----------
-    name : str
-        One of :data:`MODE_KEYS`.
-    i : int
-        1-based mode number.
-
-    Returns
-    -------
-    str
-    """
-    return f"{name}_{i}"
 
 
 def quadratic_roots_array(b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -264,7 +248,7 @@ class BoosterModel:
 
         Parameters
         ----------
-        level, input, assumptions
+        level, input, assumptions, output
             As for :class:`BoosterModel`.
 
         Returns
@@ -450,6 +434,45 @@ class BoosterModel:
     def _paths(self) -> dict[str, list]:
         return numeric_model(self.n_modes, self.form).path_coefficients(self._values)
 
+    def relating_function(self, name: str):
+        """One Fig. 2 relating function of one vehicle, as a callable of ``p``.
+
+        Parameters
+        ----------
+        name : str
+            ``"RF_theta_bar"`` (theta_bar/delta), ``"RF_q_i"`` (q_i/delta),
+            ``"PF_n"`` (delta/delta_a) or ``"RF_delta_c2"`` (delta_c''/delta).
+
+        Returns
+        -------
+        callable
+            ``f(p)`` for a complex point or an array of them.
+        """
+        self._single_only("relating_function()")
+        self._simplified_only("relating_function()")
+        if name == "RF_delta_c2":
+            return self
+        paths = self._paths
+
+        def poly(c, p):
+            return np.polyval(np.asarray(c, dtype=float)[::-1], p)
+
+        if name == "RF_theta_bar":
+            num, den = paths["rigid"]
+            return lambda p: poly(num, p) / (poly(den, p) * np.asarray(p) ** 2)
+        if name == "PF_n":
+            rigid, _ = self._numeric._raw(self._values)
+            num = [float(rigid[f"nozzle_num{k}"]) for k in range(3)]
+            den = [float(rigid[f"nozzle_den{k}"]) for k in range(3)]
+            return lambda p: poly(num, p) / poly(den, p)
+        if name.startswith("RF_q_") and name[5:].isdigit():
+            i = int(name[5:])
+            if 1 <= i <= self.n_modes:
+                num, den = paths[f"mode_{i}"]
+                return lambda p: poly(num, p) / poly(den, p)
+        raise ValueError(f"unknown relating function {name!r}: RF_theta_bar, "
+                         f"RF_q_1 .. RF_q_{self.n_modes}, PF_n or RF_delta_c2")
+
     def reference_frequency(self) -> float | np.ndarray:
         """The problem's frequency scale: geometric mean of the modes and 1/(SR)_rd.
 
@@ -466,6 +489,33 @@ class BoosterModel:
         count = self.n_modes + (SR > 0)
         w = np.where(count > 0, np.exp(logs / np.maximum(count, 1)), 1.0)
         return float(w) if np.ndim(w) == 0 else w
+
+    def frequency_grid(self, points: int = 2000, dense: int = 400,
+                       width: float = 0.1, lo: float = 0.05,
+                       hi_factor: float = 20.0) -> np.ndarray:
+        """The one frequency grid of the analyses (margins, Bode plots).
+
+        Geometric from ``lo`` to ``hi_factor`` times the highest of the mode
+        frequencies, the nozzle-actuator frequency and 10 rad/s, with
+        ``dense`` linear points in ``(1 +- width)`` times each mode frequency
+        (where the lightly damped resonances are).
+
+        Parameters
+        ----------
+        points, dense : int
+        width, lo, hi_factor : float
+
+        Returns
+        -------
+        numpy.ndarray
+            Sorted unique frequencies, rad/s.
+        """
+        self._single_only("frequency_grid()")
+        marks = [float(x) for x in self.mode_array("omega")]
+        top = max(marks + [float(self._values["omega_n"]), 10.0])
+        base = np.geomspace(lo, hi_factor * top, points)
+        near = [np.linspace((1 - width) * w, (1 + width) * w, dense) for w in marks]
+        return np.unique(np.concatenate([base, *near]))
 
     def _simplified_only(self, what: str) -> None:
         if self.level == "full":
@@ -836,7 +886,7 @@ class BoosterModel:
         self._simplified_only("exports")
         from booster_sym.export import relating_models
 
-        models = relating_models(self._values, self.form)
+        models = relating_models(self)
         if name not in models:
             raise ValueError(f"unknown relating function {name!r}; one of "
                              f"{sorted(models)}")

@@ -18,6 +18,7 @@ from functools import cache
 import numpy as np
 
 from booster_sym.compiled import CompiledFig2, fig2
+from booster_sym.vehicle import mode_key
 
 __all__ = [
     "ModelWarning",
@@ -41,9 +42,24 @@ class ModelWarning(UserWarning):
 class ModeValues:
     """Fig. 2 parameters of one mode, evaluated.
 
-    ``omega_z_sq`` is ``None`` where ``l_i = 0`` (no tail-wags-dog zero) and
-    ``resonance`` (``omega_i sqrt(a_bar_i)``) is ``None`` where
-    ``a_bar_i <= 0`` (thrust-divergent mode).
+    Attributes
+    ----------
+    i : int
+        Mode number (1-based).
+    a_bar : float
+        ``a_bar_i``, the thrust modification of the mode's stiffness (-).
+    l : float
+        ``l_i = l_n phi_gi - (I_n/m_n) lambda_gi``, m.
+    omega_z_sq : float or None
+        ``omega_zi^2``, the mode's tail-wags-dog frequency squared, (rad/s)^2;
+        ``None`` where ``l_i = 0`` (no tail-wags-dog zero).
+    S_q : float
+        ``S_b[delta; q_i]``, the static gain of ``q_i/delta``, m/rad.
+    resonance : float or None
+        ``omega_i sqrt(a_bar_i)``, rad/s; ``None`` where ``a_bar_i <= 0``
+        (thrust-divergent mode).
+    poles : tuple of complex
+        Roots of ``p^2 + 2 zeta_i omega_i p + a_bar_i omega_i^2``, 1/s.
     """
 
     i: int
@@ -57,7 +73,27 @@ class ModeValues:
 
 @dataclass(frozen=True)
 class Fig2Values:
-    """The Fig. 2 parameters of a vehicle, evaluated."""
+    """The Fig. 2 parameters of a vehicle, evaluated.
+
+    Attributes
+    ----------
+    model : str
+        The level (or form) evaluated.
+    S_theta : float
+        ``S_b[delta; theta'']``, 1/s^2.
+    omega_z0_sq : float
+        ``omega_z0^2``, the rigid body's tail-wags-dog frequency squared.
+    I_E : float
+        ``I_E = I_n + l_g l_n m_n``, kg m^2.
+    modes : tuple of ModeValues
+        One per bending mode, mode 1 first.
+    nozzle_poles : tuple of complex
+        Poles of ``(PF)_n[delta_a; delta]``, 1/s.
+    warnings : tuple of str
+        The degenerate cases met (also issued as :class:`ModelWarning`).
+    poles : list of complex
+        The rigid-body double pole at 0 and every mode's pair.
+    """
 
     model: str
     S_theta: float
@@ -76,11 +112,19 @@ class Fig2Values:
         return out
 
 
-def quadratic_roots(b, c):
+def quadratic_roots(b: float, c: float) -> tuple[complex, complex]:
     """Roots of ``p^2 + b p + c`` for real ``b, c``, free of cancellation.
 
-    Returns the pair ordered with the non-negative imaginary part first
-    (complex pair) or the smaller root first (real pair).
+    Parameters
+    ----------
+    b, c : float
+        Real coefficients.
+
+    Returns
+    -------
+    tuple of complex
+        The pair ordered with the non-negative imaginary part first (complex
+        pair) or the smaller root first (real pair).
     """
     disc = b * b / 4 - c
     if disc < 0:
@@ -135,14 +179,14 @@ class NumericModel:
 
             b = [mpmath.mpf(values[k]) for k in c.booster_arguments]
             rigid = dict(zip(c.rigid_outputs, c.rigid(*b), strict=True))
-            per = [c.mode(*b, *[mpmath.mpf(values[f"{k}_{i}"])
+            per = [c.mode(*b, *[mpmath.mpf(values[mode_key(k, i)])
                                 for k in c.mode_arguments])
                    for i in range(1, n + 1)]
             modes = {k: [row[j] for row in per]
                      for j, k in enumerate(c.mode_outputs)}
             return rigid, modes
         b = [np.asarray(values[k], dtype=float) for k in c.booster_arguments]
-        m = [np.asarray([values[f"{k}_{i}"] for i in range(1, n + 1)], dtype=float)
+        m = [np.asarray([values[mode_key(k, i)] for i in range(1, n + 1)], dtype=float)
              for k in c.mode_arguments]
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             r = c.rigid(*b)
@@ -190,11 +234,19 @@ class NumericModel:
     def path_coefficients(self, values: Mapping[str, object]) -> dict[str, list]:
         """Polynomial coefficients (constant first) of the Fig. 2 paths.
 
-        Returns ``{"rigid": [num, den], "mode_i": [num, den]}`` with each of
-        ``p^2 theta_bar/delta`` (den = [1]) and ``q_i/delta`` as a numerator
-        and denominator coefficient list. They stay finite in the degenerate
-        cases (``l_i = 0``: ``num[2] = 0``). With the mpmath backend the values
-        are mpmath numbers at the working precision.
+        Parameters
+        ----------
+        values : mapping
+            Glossary name -> number (numpy backend: arrays broadcast).
+
+        Returns
+        -------
+        dict
+            ``{"rigid": [num, den], "mode_i": [num, den]}`` with each of
+            ``p^2 theta_bar/delta`` (den a constant) and ``q_i/delta`` as a
+            numerator and denominator coefficient list. They stay finite in the
+            degenerate cases (``l_i = 0``: ``num[2] = 0``). With the mpmath
+            backend the values are mpmath numbers at the working precision.
         """
         rigid, modes = self._raw(values)
         out: dict[str, list] = {
@@ -206,7 +258,18 @@ class NumericModel:
         return out
 
     def nozzle_denominator(self, values: Mapping[str, float]) -> list[float]:
-        """Coefficients (constant first) of the denominator of ``(PF)_n``."""
+        """Coefficients (constant first) of the denominator of ``(PF)_n``.
+
+        Parameters
+        ----------
+        values : mapping
+            Glossary name -> number.
+
+        Returns
+        -------
+        list of float
+            ``[c0, c1, c2]``.
+        """
         rigid, _ = self._raw(values)
         return [float(rigid[f"nozzle_den{k}"]) for k in range(3)]
 
@@ -214,6 +277,17 @@ class NumericModel:
         """Evaluate one vehicle into :class:`Fig2Values`.
 
         Degenerate cases give ``None`` fields and a :class:`ModelWarning`.
+
+        Parameters
+        ----------
+        values : mapping
+            Glossary name -> number of one vehicle.
+        model : str
+            The level recorded in the result (default: the form).
+
+        Returns
+        -------
+        Fig2Values
         """
         if self.backend != "numpy":
             raise ValueError("evaluate() uses the numpy backend")
@@ -221,10 +295,11 @@ class NumericModel:
         notes: list[str] = []
         out_modes = []
         for i in range(1, self.n_modes + 1):
-            omega, zeta = float(values[f"omega_{i}"]), float(values[f"zeta_{i}"])
+            omega = float(values[mode_key("omega", i)])
+            zeta = float(values[mode_key("zeta", i)])
             a_bar, l_i = par[f"a_bar_{i}"], par[f"l_{i}"]
-            scale = abs(values["l_n"] * values[f"phi_g_{i}"]) + abs(
-                values["I_n"] / values["m_n"] * values[f"lambda_g_{i}"])
+            scale = abs(values["l_n"] * values[mode_key("phi_g", i)]) + abs(
+                values["I_n"] / values["m_n"] * values[mode_key("lambda_g", i)])
             omega_z_sq: float | None = par[f"omega_z_sq_{i}"]
             if scale == 0 or abs(l_i) <= 1e-12 * scale:
                 omega_z_sq = None

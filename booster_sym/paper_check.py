@@ -53,6 +53,28 @@ class Erratum:
     ``keys`` are item keys, where ``{i}`` stands for any mode number
     (``fig2.a_bar_{i}``); an erratum of the text alone (no formula item) has
     no keys and names the test that shows it in ``check``.
+
+    Attributes
+    ----------
+    id : str
+        Unique identifier of the record (e.g. ``"A1-10-rho"``).
+    where : str
+        Where in the paper the disagreement is.
+    kind : str
+        ``"ocr"`` (misread scan), ``"typo"`` (the print is wrong),
+        ``"garbled"`` (unreadable; a reading is given) or
+        ``"interpretation"`` (a reading the engine had to choose).
+    printed : str
+        What is printed, as machine-read.
+    derived : str
+        What the derivation gives.
+    check : str
+        The script or test that shows the disagreement.
+    keys : tuple of str
+        The items of ``printed_forms.py`` the record covers (``{i}``: any mode
+        number); empty for an erratum of the text alone.
+    note : str
+        Free comment.
     """
 
     id: str
@@ -65,14 +87,37 @@ class Erratum:
     note: str = ""
 
     def covers(self, key: str) -> bool:
-        """Whether the erratum is recorded for item ``key``."""
+        """Whether the erratum is recorded for item ``key``.
+
+        Parameters
+        ----------
+        key : str
+            An item key such as ``"fig2.a_bar_2"`` or ``"A2-5"``.
+
+        Returns
+        -------
+        bool
+            True if one of :attr:`keys` matches ``key`` (``{i}`` matching any
+            mode number).
+        """
         return any(re.fullmatch(re.escape(k).replace(re.escape("{i}"), r"[0-9]+"),
                                 key) for k in self.keys)
 
 
 @cache
 def load_errata() -> tuple[Erratum, ...]:
-    """The records of ``booster_sym/paper/errata.toml``."""
+    """The records of ``booster_sym/paper/errata.toml``.
+
+    Returns
+    -------
+    tuple of Erratum
+        In file order (read once, then cached).
+
+    Raises
+    ------
+    ValueError
+        If two records share an ``id``.
+    """
     text = resources.files(PAPER).joinpath("errata.toml").read_text("utf-8")
     data = tomllib.loads(text)
     out = []
@@ -115,6 +160,16 @@ def same_expression(a: sp.Basic, b: sp.Basic) -> bool:
     A random exact rational point rules out most unequal pairs at once; an
     equality is then proved by ``cancel`` (exact for rational functions),
     with ``simplify`` as the last resort for anything else.
+
+    Parameters
+    ----------
+    a, b : sympy.Basic
+        The two expressions.
+
+    Returns
+    -------
+    bool
+        True if ``a - b`` is proved zero.
     """
     diff = a - b
     if _probe_nonzero(diff):
@@ -124,8 +179,10 @@ def same_expression(a: sp.Basic, b: sp.Basic) -> bool:
 
 
 def _residual_coefficients(eq: sp.Eq, variables) -> dict[sp.Symbol, sp.Expr] | None:
-    """Coefficients of ``lhs - rhs`` in the motion variables; None if the
-    residual is not homogeneous linear in them."""
+    """Coefficients of ``lhs - rhs`` in the motion variables.
+
+    None if the residual is not homogeneous linear in them.
+    """
     r = sp.expand(eq.lhs - eq.rhs)
     out = {v: sp.cancel(r.coeff(v)) for v in variables}
     rest = sp.expand(r - sum(c * v for v, c in out.items()))
@@ -135,7 +192,22 @@ def _residual_coefficients(eq: sp.Eq, variables) -> dict[sp.Symbol, sp.Expr] | N
 
 
 def same_equation(a: sp.Eq, b: sp.Eq, variables) -> bool:
-    """Whether two linear equations agree up to a constant factor (free of p)."""
+    """Whether two linear equations agree up to a constant factor (free of p).
+
+    Parameters
+    ----------
+    a, b : sympy.Eq
+        Equations linear and homogeneous in ``variables``.
+    variables : iterable of sympy.Symbol
+        The motion variables.
+
+    Returns
+    -------
+    bool
+        True if both residuals ``lhs - rhs`` have nonzero coefficients for the
+        same variables and one is a multiple of the other by a factor free of
+        ``p``; False also where either is not linear in ``variables``.
+    """
     ca, cb = _residual_coefficients(a, variables), _residual_coefficients(b, variables)
     if ca is None or cb is None or set(ca) != set(cb) or not ca:
         return False
@@ -147,7 +219,20 @@ def same_equation(a: sp.Eq, b: sp.Eq, variables) -> bool:
 
 
 def derived_forms(n: int) -> dict[str, sp.Basic]:
-    """The regenerated counterpart of each printed item, by item key."""
+    """The regenerated counterpart of each printed item, by item key.
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes (the Summary 1 items use at least two).
+
+    Returns
+    -------
+    dict of str to sympy.Basic
+        Expressions (Fig. 2 parameters and functions, Summary 1 and B-1
+        items) and equations (A-2, A1-5), by the keys of
+        :func:`booster_sym.paper.printed_forms.forms`.
+    """
     ex, ap = relating_functions(n, "exact"), relating_functions(n, "approx")
     out: dict[str, sp.Basic] = {
         "fig2.S_theta": ex.S_theta, "fig2.S_theta.approx": ap.S_theta,
@@ -217,7 +302,27 @@ def _agrees(derived: sp.Basic, printed: sp.Basic, n: int) -> bool:
 
 @dataclass(frozen=True)
 class Comparison:
-    """The outcome for one printed item."""
+    """The outcome for one printed item.
+
+    Attributes
+    ----------
+    key : str
+        The item key (``"fig2.S_theta"``, ``"A2-5"``, ...).
+    where : str
+        Where in the paper the item is printed.
+    status : str
+        ``"agrees"``, ``"erratum"``, ``"pending"``, or one of the failing
+        ``"UNRECORDED"``, ``"STALE"``, ``"MISMATCH"`` (see the module
+        docstring).
+    printed_text : str
+        The item as printed (machine-read text).
+    derived : str
+        The derived counterpart as ``sympy.sstr``; empty where there is none.
+    errata : tuple of str
+        Ids of the errata that cover the item.
+    detail : str
+        Why the status was given, where it needs saying.
+    """
 
     key: str
     where: str
@@ -230,7 +335,19 @@ class Comparison:
 
 @dataclass(frozen=True)
 class CheckReport:
-    """All comparisons for ``n`` modes."""
+    """All comparisons for ``n`` modes.
+
+    Attributes
+    ----------
+    n_modes : int
+        Number of bending modes checked.
+    comparisons : tuple of Comparison
+        One per printed item, in the order of the printed forms.
+    unused_errata : tuple of str
+        Ids of errata with keys that name no printed item.
+    stale_errata : tuple of str
+        Ids of errata every item of which agrees with the derivation.
+    """
 
     n_modes: int
     comparisons: tuple[Comparison, ...]
@@ -248,11 +365,28 @@ class CheckReport:
             c.status in FAILING for c in self.comparisons)
 
     def count(self, status: str) -> int:
-        """Number of items with ``status``."""
+        """Number of items with ``status``.
+
+        Parameters
+        ----------
+        status : str
+            One of the statuses of :class:`Comparison`.
+
+        Returns
+        -------
+        int
+        """
         return sum(1 for c in self.comparisons if c.status == status)
 
     def as_text(self) -> str:
-        """A readable table: one line per item."""
+        """A readable table: one line per item.
+
+        Returns
+        -------
+        str
+            Status, key and place of each item (failing items with the printed
+            and derived forms), then the count of each status and OK/FAILED.
+        """
         lines = [f"Check against the printed paper ({self.n_modes} modes):"]
         for c in self.comparisons:
             tag = f" [{', '.join(c.errata)}]" if c.errata else ""
@@ -270,7 +404,14 @@ class CheckReport:
         return "\n".join(lines)
 
     def as_dict(self) -> dict:
-        """JSON-ready summary."""
+        """JSON-ready summary.
+
+        Returns
+        -------
+        dict
+            ``{"ok": bool, "items": [{"key", "status", "errata", "where"},
+            ...]}``.
+        """
         return {"ok": self.ok, "items": [
             {"key": c.key, "status": c.status, "errata": list(c.errata),
              "where": c.where} for c in self.comparisons]}
@@ -282,7 +423,13 @@ def check_against_paper(n: int = 2) -> CheckReport:
     Parameters
     ----------
     n : int
-        Number of bending modes (per-mode items are checked for each mode).
+        Number of bending modes (per-mode items are checked for each mode);
+        at least 1 is used.
+
+    Returns
+    -------
+    CheckReport
+        Its :attr:`~CheckReport.ok` is the verdict.
     """
     from booster_sym.paper.printed_forms import forms
 

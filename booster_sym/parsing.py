@@ -36,7 +36,14 @@ def parse_expression(text: str, extra: dict[str, sp.Basic] | None = None
     text : str
         A ``str()`` form such as ``"-T*l_g/I"``.
     extra : dict, optional
-        Additional allowed names.
+        Additional allowed names, ``{name: sympy object}``; they take
+        precedence over the glossary symbols.
+
+    Returns
+    -------
+    sympy.Basic
+        The expression (or, for an ``Eq(...)`` text, the equation), built from
+        the glossary symbols.
 
     Raises
     ------

@@ -71,10 +71,13 @@ def plot_locus_step(step: LocusStep, ax=None, title: str | None = None):
     ax : matplotlib.axes.Axes, optional
         Where to draw (default a new figure).
     title : str, optional
+        Axes title (default: the mode added, the modes already included and
+        the criterion with ``K_j``).
 
     Returns
     -------
     matplotlib.axes.Axes
+        The axes drawn on.
     """
     plt = require_matplotlib()
     if ax is None:
@@ -131,13 +134,16 @@ def write_locus_plots(steps: Sequence[LocusStep], out_dir: str | os.PathLike,
     Parameters
     ----------
     steps : sequence of LocusStep
+        The steps of :meth:`booster_sym.model.BoosterModel.locus`, in order.
     out_dir : str or os.PathLike
+        Directory of the PNG files (created if missing).
     stem : str
         File name stem.
 
     Returns
     -------
     list of Path
+        The files written, ``<stem>_1.png`` ... one per step.
     """
     plt = require_matplotlib()
     out = Path(out_dir)
@@ -203,10 +209,8 @@ def write_bode_levels(source, path: str | os.PathLike,
     """
     plt = require_matplotlib()
     base, models = _bode_models(source, levels)
-    marks = [float(x) for x in base.mode_array("omega")]
-    grid = np.geomspace(0.1, 5 * max(marks + [10.0]), 600)
-    dense = [np.linspace(0.97 * w, 1.03 * w, 120) for w in marks]
-    w = np.unique(np.concatenate([grid, *dense]))
+    w = base.frequency_grid(points=600, dense=120, width=0.03, lo=0.1,
+                            hi_factor=5.0)
     fig, (am, ap) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
     for model, style in zip(models, ("-", "--", ":", "-.", "-"), strict=False):
         h = model.frequency_response(w)
@@ -218,7 +222,7 @@ def write_bode_levels(source, path: str | os.PathLike,
     ap.set_xlabel("frequency (rad/s)")
     for ax in (am, ap):
         ax.grid(True, which="both", lw=0.3)
-        for x in marks:
+        for x in base.mode_array("omega"):
             ax.axvline(x, color="0.8", lw=0.6)
     am.legend(fontsize=8)
     am.set_title(title or "Model levels: (RF)_b[delta; delta_c''] on p = j omega",

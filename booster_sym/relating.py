@@ -55,6 +55,22 @@ def transfer(summary: EquationSummary, output: sp.Symbol,
     the ratio is found by back-substitution, which is exact for the simplified
     (triangular) A-2 system.
 
+    Parameters
+    ----------
+    summary : EquationSummary
+        A summary whose equations, each solved for its principal variable,
+        form an acyclic (triangular) system, such as A-2.
+    output : sympy.Symbol
+        The variable whose response is wanted; it must have an equation.
+    input : sympy.Symbol
+        The driving variable; any other variable without an equation is taken
+        as zero.
+
+    Returns
+    -------
+    sympy.Expr
+        ``output / input`` as a cancelled rational function of ``p``.
+
     Raises
     ------
     ValueError
@@ -97,17 +113,31 @@ def mode_denominator(i: int, a_bar: sp.Expr) -> sp.Expr:
     i : int
         Mode number (1-based).
     a_bar : sympy.Expr
+        ``a_bar_i``, the dimensionless thrust modification of the mode's
+        stiffness (an expression or the symbol itself).
 
     Returns
     -------
     sympy.Expr
+        ``D_i(p)``, dimensionless, 1 at ``p = 0``.
     """
     M = mode(i)
     return 1 + 2 * M.zeta * p / (a_bar * M.omega) + p**2 / (a_bar * M.omega**2)
 
 
 def polynomial_coefficients(expr: sp.Expr) -> list[sp.Expr]:
-    """Coefficients of a polynomial in ``p``, constant first."""
+    """Coefficients of a polynomial in ``p``, constant first.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in ``p`` (after expansion).
+
+    Returns
+    -------
+    list of sympy.Expr
+        ``[c_0, c_1, ..., c_d]`` of ``sum c_k p^k``, ``d`` the degree.
+    """
     poly = sp.Poly(sp.expand(expr), p)
     return list(reversed(poly.all_coeffs()))
 
@@ -119,6 +149,16 @@ def approximate(expr: sp.Expr) -> sp.Expr:
     term of the series in ``epsilon`` at ``epsilon = 0`` and sets
     ``epsilon = 1``. A quantity free of ``m`` and ``I`` (such as ``l_i``) is
     unchanged.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        An exact Fig. 2 parameter or polynomial, in the glossary symbols.
+
+    Returns
+    -------
+    sympy.Expr
+        Its leading term, factored.
     """
     s = booster_symbols()
     scaled = expr.subs({s["m"]: s["m"] / epsilon, s["I"]: s["I"] / epsilon},
@@ -156,7 +196,13 @@ class ModeRelating:
     RF: sp.Expr
 
     def denominator(self) -> sp.Expr:
-        """``1 + 2 zeta_i p/(a_bar_i omega_i) + p^2/(a_bar_i omega_i^2)``."""
+        """``1 + 2 zeta_i p/(a_bar_i omega_i) + p^2/(a_bar_i omega_i^2)``.
+
+        Returns
+        -------
+        sympy.Expr
+            :func:`mode_denominator` of this mode with its ``a_bar_i``.
+        """
         return mode_denominator(self.i, self.a_bar)
 
 
@@ -169,11 +215,13 @@ class RelatingFunctions:
     form : str
         ``"exact"`` (the A-2 model) or ``"approx"`` (the paper's ≈ forms).
     n_modes : int
+        Number of bending modes.
     S_theta, omega_z0_sq, I_E : sympy.Expr
         ``S_b[delta; theta'']``, ``omega_z0^2`` and ``I_E``.
     RF_theta_bar : sympy.Expr
         ``(RF)_b[delta; theta_bar]``.
     modes : tuple of ModeRelating
+        The parameters of modes 1..n, in order.
     PF_n : sympy.Expr
         ``(PF)_n[delta_a; delta]``.
     """
@@ -188,8 +236,14 @@ class RelatingFunctions:
     PF_n: sp.Expr
 
     def parameters(self) -> dict[str, sp.Expr]:
-        """Flat ``{name: expr}``: ``S_theta, omega_z0_sq, I_E`` and per mode
-        ``a_bar_i, l_i, omega_z_sq_i, S_q_i``."""
+        """Flat ``{name: expr}`` of the Fig. 2 parameters.
+
+        Returns
+        -------
+        dict of str to sympy.Expr
+            ``S_theta, omega_z0_sq, I_E`` and per mode ``a_bar_i, l_i,
+            omega_z_sq_i, S_q_i``.
+        """
         out = {"S_theta": self.S_theta, "omega_z0_sq": self.omega_z0_sq,
                "I_E": self.I_E}
         for M in self.modes:
@@ -198,7 +252,13 @@ class RelatingFunctions:
         return out
 
     def functions(self) -> dict[str, sp.Expr]:
-        """``{name: expr}`` of the relating functions in ``p``."""
+        """``{name: expr}`` of the relating functions in ``p``.
+
+        Returns
+        -------
+        dict of str to sympy.Expr
+            ``RF_theta_bar``, ``PF_n`` and ``RF_q_i`` for each mode.
+        """
         out = {"RF_theta_bar": self.RF_theta_bar, "PF_n": self.PF_n}
         out.update({f"RF_q_{M.i}": M.RF for M in self.modes})
         return out
@@ -209,6 +269,12 @@ class RelatingFunctions:
         ``theta_ig/delta + (SR)_rd theta_dot_rg/delta`` with the gyro outputs
         of A2-6: ``theta_bar (1 + (SR)_rd p) - sum_i (lambda_ig_i +
         (SR)_rd p lambda_rg_i) q_i``.
+
+        Returns
+        -------
+        sympy.Expr
+            The open-loop booster relating function, a rational function of
+            ``p`` (not cancelled).
         """
         SR = booster_symbols()["SR_rd"]
         out = self.RF_theta_bar * (1 + SR * p)
@@ -292,6 +358,8 @@ def relating_functions(n: int, form: str = "exact",
     Returns
     -------
     RelatingFunctions
+        The parameters and functions in the chosen form (cached per ``n`` and
+        set of assumptions).
     """
     if form not in ("exact", "approx"):
         raise ValueError(f"form must be 'exact' or 'approx', got {form!r}")

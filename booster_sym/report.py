@@ -17,9 +17,18 @@ __all__ = ["derive_json", "derive_text", "analyze_json", "analyze_text",
 def derive_json(n: int) -> dict:
     """The derivation for ``n`` modes as a JSON-ready dict.
 
-    Keys: ``modes``; ``fig2`` and ``fig2_approx`` (``str()`` forms of the
-    exact and approximate parameters); ``functions`` (relating functions);
-    ``A2`` (label -> ``str()`` of the regenerated equation); ``history``.
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+
+    Returns
+    -------
+    dict
+        Keys: ``modes``; ``fig2`` and ``fig2_approx`` (``str()`` forms of the
+        exact and approximate parameters); ``functions`` (relating
+        functions); ``A2`` (label -> ``str()`` of the regenerated equation);
+        ``history``.
     """
     from booster_sym.eliminate import equation_summary_A2
     from booster_sym.relating import relating_functions
@@ -37,7 +46,17 @@ def derive_json(n: int) -> dict:
 
 
 def derive_text(n: int) -> str:
-    """The derivation for ``n`` modes as readable text."""
+    """The derivation for ``n`` modes as readable text.
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+
+    Returns
+    -------
+    str
+    """
     import sympy as sp
 
     from booster_sym.eliminate import equation_summary_A2
@@ -112,6 +131,7 @@ def analyze_json(vehicle, model: str = "simplified",
     cases = bm.cases()
     return {
         "vehicle": bm.name,
+        "level": bm.level,
         "model": bm.level,
         "I_E": f.I_E,
         "S_theta": f.S_theta,
@@ -200,7 +220,7 @@ def full_json(vehicle, input: str = "delta", output: str = "delta_c2") -> dict:
     """``analyze --model full --json``: poles and zeros of the unsimplified A-1."""
     model = BoosterModel(vehicle, "full", input, output=output)
     z, P = model.zero_set(), model.pole_set()
-    return {"vehicle": vehicle.name, "model": "full", "input": input,
+    return {"vehicle": vehicle.name, "level": "full", "model": "full", "input": input,
             "output": output,
             "poles": P.pairs(), "zeros": z.pairs(), "zeros_method": z.method,
             "poles_method": P.method,

@@ -78,10 +78,12 @@ class ReportContext:
         model : BoosterModel
             The vehicle, at any level.
         tmpdir : Path
+            Scratch directory for figures.
 
         Returns
         -------
         ReportContext
+            The full model and the default levels of the same vehicle.
         """
         from booster_sym.compare import default_levels
 
@@ -108,10 +110,12 @@ def section_parameters(model: BoosterModel, ctx: ReportContext) -> list[Block]:
     model : BoosterModel
         The vehicle (at the simplified level).
     ctx : ReportContext
+        The vehicle's models, shared by the sections.
 
     Returns
     -------
     list of Block
+        The section's heading, text and tables.
     """
     rows = [[k, _g(model.constant(k))] for k in BOOSTER_KEYS + AERO_KEYS]
     cols = np.stack([model.mode_array(k) for k in MODE_KEYS], axis=-1)
@@ -136,11 +140,14 @@ def section_fig2(model: BoosterModel, ctx: ReportContext) -> list[Block]:
     Parameters
     ----------
     model : BoosterModel
+        The vehicle at the simplified level.
     ctx : ReportContext
+        The vehicle's models, shared by the sections.
 
     Returns
     -------
     list of Block
+        The section's heading, text, tables and figures.
     """
     simplified = ctx["simplified"]
     ex = simplified.fig2()
@@ -174,11 +181,14 @@ def section_zeros(model: BoosterModel, ctx: ReportContext) -> list[Block]:
     Parameters
     ----------
     model : BoosterModel
+        The vehicle at the simplified level.
     ctx : ReportContext
+        The vehicle's models, shared by the sections.
 
     Returns
     -------
     list of Block
+        The section's heading, text, tables and figures.
     """
     simplified = ctx["simplified"]
     z = simplified.zero_set()
@@ -196,11 +206,14 @@ def section_locus(model: BoosterModel, ctx: ReportContext) -> list[Block]:
     Parameters
     ----------
     model : BoosterModel
+        The vehicle at the simplified level.
     ctx : ReportContext
+        The vehicle's models, shared by the sections.
 
     Returns
     -------
     list of Block
+        The section's heading, text, tables and figures.
     """
     if model.n_modes == 0:
         return [("h2", "4. Successive root locus"), ("p", "No bending modes.")]
@@ -233,11 +246,14 @@ def section_levels(model: BoosterModel, ctx: ReportContext) -> list[Block]:
     Parameters
     ----------
     model : BoosterModel
+        The vehicle at the simplified level.
     ctx : ReportContext
+        The vehicle's models, shared by the sections.
 
     Returns
     -------
     list of Block
+        The section's heading, text, tables and figures.
     """
     if model.n_modes == 0:
         return []
@@ -273,11 +289,14 @@ def section_errata(model: BoosterModel, ctx: ReportContext) -> list[Block]:
     Parameters
     ----------
     model : BoosterModel
+        The vehicle at the simplified level.
     ctx : ReportContext
+        The vehicle's models, shared by the sections.
 
     Returns
     -------
     list of Block
+        The section's heading, text, tables and figures.
     """
     from booster_sym.paper_check import load_errata
 
@@ -314,6 +333,7 @@ def blocks(vehicle: Any, tmpdir: Path) -> list[Block]:
     Returns
     -------
     list of Block
+        The blocks of every function of :data:`SECTIONS`, concatenated.
     """
     ctx = ReportContext.of(_model(vehicle), tmpdir)
     model = ctx["simplified"]
@@ -353,6 +373,7 @@ def report_html(vehicle: Any, tmpdir: Path, content: list[Block] | None = None
     Parameters
     ----------
     vehicle : Vehicle or BoosterModel
+        The vehicle (a model of any level stands for its vehicle).
     tmpdir : Path
         Scratch directory for figures.
     content : list of Block, optional
@@ -361,6 +382,7 @@ def report_html(vehicle: Any, tmpdir: Path, content: list[Block] | None = None
     Returns
     -------
     str
+        The HTML page, plots embedded as base64 PNG.
     """
     content = blocks(vehicle, tmpdir) if content is None else content
     title, sub = _header(vehicle)
@@ -379,11 +401,15 @@ def report_latex(vehicle: Any, content: list[Block], figdir: Path) -> str:
     vehicle : Vehicle or BoosterModel
         For the title (its ``name``).
     content : list of Block
+        The report's blocks (:func:`blocks`).
     figdir : Path
+        Existing directory where each figure block is written as
+        ``figure_<k>.png``, next to the ``.tex`` file that includes it.
 
     Returns
     -------
     str
+        The LaTeX source of a standalone ``article``.
     """
     from booster_sym.latex import escape_text
 
@@ -430,13 +456,16 @@ def write_report(vehicle: Any, out_dir: str | Path, pdf: bool = True
     Parameters
     ----------
     vehicle : Vehicle or BoosterModel
+        The vehicle (a model of any level stands for its vehicle).
     out_dir : str or Path
+        Directory of the report (created if missing).
     pdf : bool
         Also try the PDF.
 
     Returns
     -------
     html_path : Path
+        ``out_dir / "report.html"``.
     pdf_path : Path or None
         None without TeX or with ``pdf=False``.
     """

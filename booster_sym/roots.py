@@ -69,7 +69,13 @@ class Zeros:
     infinite: int = 0
 
     def pairs(self) -> list[list[float]]:
-        """``[[re, im], ...]`` for JSON."""
+        """``[[re, im], ...]`` for JSON.
+
+        Returns
+        -------
+        list of list of float
+            Real and imaginary part (rad/s) of each zero, in order.
+        """
         return [[float(z.real), float(z.imag)] for z in self.values]
 
 
@@ -84,6 +90,8 @@ def as_model(model: Model, form: str | None = None) -> BoosterModel:
     Parameters
     ----------
     model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict
+        ``{glossary name: value}`` in SI units.
     form : {"exact", "approx"}, optional
         The Fig. 2 form of a value dict (default exact); for a model it must
         agree with the model's level.
@@ -91,6 +99,13 @@ def as_model(model: Model, form: str | None = None) -> BoosterModel:
     Returns
     -------
     BoosterModel
+        ``model`` itself, or the simplified (exact) or approximate model of
+        the value dict.
+
+    Raises
+    ------
+    ValueError
+        If ``form`` disagrees with the level of a given model.
     """
     if isinstance(model, BoosterModel):
         if form is not None and form != model.form:
@@ -107,12 +122,16 @@ def reference_frequency(model: Model, n: int | None = None) -> float:
     Parameters
     ----------
     model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict
+        ``{glossary name: value}`` in SI units.
     n : int, optional
         Ignored (the model knows its modes); kept for old callers.
 
     Returns
     -------
     float
+        ``omega_ref`` (rad/s), the scale that makes the zero problem
+        dimensionless (:meth:`BoosterModel.reference_frequency`).
     """
     return float(as_model(model).reference_frequency())
 
@@ -136,14 +155,51 @@ class _System:
 def rosenbrock(model: Model, modes: Sequence[int] | None = None,
                gains: Mapping[int, float] | None = None,
                form: str | None = None) -> _System:
-    """The equilibrated, dimensionless Rosenbrock matrix (:func:`rosenbrock_raw`)."""
+    """The equilibrated, dimensionless Rosenbrock matrix (:func:`rosenbrock_raw`).
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict
+        ``{glossary name: value}`` in SI units.
+    modes : sequence of int, optional
+        Modes included (default all).
+    gains : mapping of int to float, optional
+        Multiplier of a mode's forcing ``n_i(p)``, by mode number; default 1.
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    _System
+        The matrix polynomial ``R(s) = R0 + R1 s + R2 s^2`` in the
+        dimensionless ``s = p/omega_ref`` (:func:`scaled_system`), with its
+        ``omega_ref`` (rad/s).
+    """
     m = as_model(model, form)
     return scaled_system(rosenbrock_raw(m, modes, gains), m.reference_frequency())
 
 
 def transfer(model: Model, pv: complex, form: str | None = None) -> complex:
-    """``(RF)_b[delta; delta_c'']`` at the complex point ``pv``, by a linear solve
-    of the Rosenbrock system (all modes)."""
+    """``(RF)_b[delta; delta_c'']`` at the complex point ``pv``, by a linear solve.
+
+    The Rosenbrock system of all modes is solved at ``p = pv``.
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict
+        ``{glossary name: value}`` in SI units.
+    pv : complex
+        The value of the Laplace variable ``p`` (1/s).
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    complex
+        The open-loop relating function at ``pv`` (dimensionless).
+    """
     R = rosenbrock_raw(model, form=form)
     S = R[0] + pv * R[1] + pv * pv * R[2]
     x = np.linalg.solve(S[:-1, :-1], -S[:-1, -1])
@@ -158,7 +214,8 @@ def rosenbrock_raw(model: Model, modes: Sequence[int] | None = None,
     Parameters
     ----------
     model : BoosterModel or mapping
-        The vehicle (simplified or approximate level), or its value dict.
+        The vehicle (simplified or approximate level), or its value dict
+        ``{glossary name: value}`` in SI units.
     modes : sequence of int, optional
         Modes included (default all).
     gains : mapping, optional
@@ -170,6 +227,9 @@ def rosenbrock_raw(model: Model, modes: Sequence[int] | None = None,
     Returns
     -------
     numpy.ndarray
+        ``R[k]`` is the coefficient of ``p^k``; rows and columns are
+        ``theta_bar``, the included modes' ``q_i`` and last the output row and
+        the input (``delta``) column, in physical units.
     """
     m = as_model(model, form)
     n = m.n_modes
@@ -203,6 +263,19 @@ def scaled_system(R: np.ndarray, omega_ref: float) -> _System:
 
     ``p = omega_ref s``; rows, then columns, are scaled by powers of two (an
     exact scaling) so that each has largest entry near 1.
+
+    Parameters
+    ----------
+    R : array_like of shape (3, N, N)
+        Coefficient matrices of ``p^0, p^1, p^2`` (constant first).
+    omega_ref : float
+        Frequency scale (rad/s).
+
+    Returns
+    -------
+    _System
+        The scaled coefficients of ``s^0, s^1, s^2`` and ``omega_ref``; the
+        determinant's roots in ``s`` times ``omega_ref`` are those in ``p``.
     """
     R = np.array(R, dtype=float)
     R[1] *= omega_ref
@@ -304,7 +377,10 @@ def zeros(model: Model, modes: Sequence[int] | None = None,
     model : BoosterModel or mapping
         The vehicle (simplified or approximate level), or its value dict.
     modes : sequence of int, optional
-        Modes included (default all); ``gains`` scales a mode's forcing.
+        Modes included (default all).
+    gains : mapping of int to float, optional
+        Multiplier of a mode's forcing ``n_i(p)``, by mode number (the
+        successive locus runs a mode's gain from 0 to 1); default 1.
     form : {"exact", "approx"}, optional
         Fig. 2 form of a value dict: the simplified (A-2) or approximate model.
     refine : bool
@@ -438,6 +514,18 @@ def zeros_companion(values: Model) -> Zeros:
     dimensionless ``s = p/omega_ref``, its companion eigenvalues are polished
     by Newton on ``N(s)/prod d_i(s)`` evaluated path by path. ``residuals``
     are ``|F(s)|`` relative to the rigid-body term.
+
+    Parameters
+    ----------
+    values : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict
+        (exact form) ``{glossary name: value}`` in SI units.
+
+    Returns
+    -------
+    Zeros
+        Method ``"companion+newton"``; ``infinite`` is the degree deficit of
+        the numerator against ``2n + 3``.
     """
     coeffs, w = _numerator(values, np)
     c = np.array(coeffs, dtype=float)
@@ -466,6 +554,27 @@ def zeros_mpmath(values: Model, dps: int = 50, form: str | None = None) -> Zeros
     For badly conditioned vehicles (the ``--precision`` path). Each root is
     polished by Newton on the sum form at the same precision; ``residuals``
     are ``|F|`` relative to the rigid-body term.
+
+    Parameters
+    ----------
+    values : BoosterModel or mapping
+        The vehicle (simplified or approximate level), or its value dict
+        ``{glossary name: value}`` in SI units.
+    dps : int, default 50
+        Working precision in decimal digits.
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    Zeros
+        Method ``"mpmath-polyroots-<dps>"``; the zeros are rounded to complex
+        doubles at the end.
+
+    Raises
+    ------
+    ArithmeticError
+        If ``mpmath.polyroots`` does not converge.
     """
     import mpmath
 

@@ -54,7 +54,24 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Fig2Symbols:
-    """The Fig. 2 parameters of ``n`` modes as plain positive/real symbols."""
+    """The Fig. 2 parameters of ``n`` modes as plain positive/real symbols.
+
+    Attributes
+    ----------
+    S_theta : sympy.Symbol
+        ``S_b[delta; theta'']``, the rigid-body gain (1/s^2), real and
+        nonzero.
+    omega_z0 : sympy.Symbol
+        The rigid-body tail-wags-dog frequency ``omega_z0`` (rad/s), positive.
+    a_bar : tuple of sympy.Symbol
+        ``a_bar_1 .. a_bar_n``, the dimensionless thrust modifications of the
+        mode stiffnesses, real and nonzero.
+    omega_z : tuple of sympy.Symbol
+        ``omega_z_1 .. omega_z_n``, the modes' tail-wags-dog frequencies
+        (rad/s), positive.
+    S_q : tuple of sympy.Symbol
+        ``S_q_1 .. S_q_n``, the gains ``S_b[delta; q_i]`` (m/rad), real.
+    """
 
     S_theta: sp.Symbol
     omega_z0: sp.Symbol
@@ -68,6 +85,16 @@ def fig2_symbols(n: int) -> Fig2Symbols:
 
     ``omega_z*`` are taken positive (``omega_z^2 > 0``); a negative
     ``omega_zi^2`` enters through :func:`in_primary_symbols`.
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+
+    Returns
+    -------
+    Fig2Symbols
+        Fresh symbols; equal names give equal symbols on every call.
     """
     return Fig2Symbols(
         sp.Symbol("S_theta", real=True, nonzero=True),
@@ -80,7 +107,22 @@ def fig2_symbols(n: int) -> Fig2Symbols:
 
 
 def fig2_substitutions(n: int, form: str = "exact") -> dict[sp.Symbol, sp.Expr]:
-    """The Fig. 2 parameter symbols mapped to their expressions in the constants."""
+    """The Fig. 2 parameter symbols mapped to their expressions in the constants.
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+    form : {"exact", "approx"}, default "exact"
+        The Fig. 2 form of the expressions (:func:`relating_functions`).
+
+    Returns
+    -------
+    dict of sympy.Symbol to sympy.Expr
+        Every symbol of :func:`fig2_symbols` to its expression in the vehicle
+        constants (``omega_z0`` and ``omega_z_i`` as square roots of
+        ``omega_z0^2`` and ``omega_zi^2``).
+    """
     f = fig2_symbols(n)
     rf = relating_functions(n, form)
     subs: dict[sp.Symbol, sp.Expr] = {f.S_theta: rf.S_theta,
@@ -93,12 +135,41 @@ def fig2_substitutions(n: int, form: str = "exact") -> dict[sp.Symbol, sp.Expr]:
 
 
 def in_primary_symbols(expr: sp.Expr, n: int, form: str = "exact") -> sp.Expr:
-    """Replace the Fig. 2 parameter symbols by their expressions in the constants."""
+    """Replace the Fig. 2 parameter symbols by their expressions in the constants.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        An expression in the symbols of :func:`fig2_symbols` (and others).
+    n : int
+        Number of bending modes.
+    form : {"exact", "approx"}, default "exact"
+        The Fig. 2 form substituted (:func:`fig2_substitutions`).
+
+    Returns
+    -------
+    sympy.Expr
+        ``expr`` in the vehicle constants, not simplified.
+    """
     return expr.xreplace(fig2_substitutions(n, form))
 
 
 def mode_denominator(i: int, n: int | None = None) -> sp.Expr:
-    """``D_i(p) = 1 + 2 zeta_i p/(a_bar_i omega_i) + p^2/(a_bar_i omega_i^2)``."""
+    """``D_i(p) = 1 + 2 zeta_i p/(a_bar_i omega_i) + p^2/(a_bar_i omega_i^2)``.
+
+    Parameters
+    ----------
+    i : int
+        Mode number (1-based).
+    n : int, optional
+        Number of modes of the problem; the result is the same for any
+        ``n >= i``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``D_i(p)`` in the symbol ``a_bar_i`` of :func:`fig2_symbols`.
+    """
     f = fig2_symbols(max(i, n or 0))
     return relating_mode_denominator(i, f.a_bar[i - 1])
 
@@ -108,6 +179,15 @@ class Compensation:
     """Gyro-path compensation of Appendix B: ``(PF)_c1 = N1/D1``, ``(PF)_c3 = N3/D3``.
 
     The default (all ones) is Equation Summary 1's ``(PF)_c1 = (PF)_c3 = 1``.
+
+    Attributes
+    ----------
+    N1, D1 : sympy.Expr
+        Numerator and denominator of the rate-gyro path compensation
+        ``(PF)_c1``, polynomials in ``p``.
+    N3, D3 : sympy.Expr
+        Numerator and denominator of the integrating-gyro path compensation
+        ``(PF)_c3``, polynomials in ``p``.
     """
 
     N1: sp.Expr = sp.Integer(1)
@@ -116,7 +196,20 @@ class Compensation:
     D3: sp.Expr = sp.Integer(1)
 
     def rate_path(self, ratio: sp.Expr | int = 1) -> sp.Expr:
-        """``N3 D1 + (SR)_rd ratio p N1 D3`` (``ratio = lambda_rg/lambda_ig``)."""
+        """``N3 D1 + (SR)_rd ratio p N1 D3`` (``ratio = lambda_rg/lambda_ig``).
+
+        Parameters
+        ----------
+        ratio : sympy.Expr or int, default 1
+            The gyro slope ratio ``lambda_rg_j/lambda_ig_j`` of a mode path; 1
+            for the rigid-body path.
+
+        Returns
+        -------
+        sympy.Expr
+            The sensed-rate polynomial of the path, which is
+            ``1 + (SR)_rd ratio p`` without compensation.
+        """
         SR = booster_symbols()["SR_rd"]
         return self.N3 * self.D1 + SR * ratio * p * self.N1 * self.D3
 
@@ -127,6 +220,19 @@ def rf_delta_c2(n: int, comp: Compensation | None = None) -> sp.Expr:
     In the Fig. 2 parameter symbols, for ``n`` modes. With compensation:
     ``theta_bar (N3/D3 + (SR)_rd p N1/D1) - sum q_i (lambda_ig N3/D3 + (SR)_rd
     p lambda_rg N1/D1)``.
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+    comp : Compensation, optional
+        Gyro-path compensation (Appendix B); default none.
+
+    Returns
+    -------
+    sympy.Expr
+        The relating function as a sum of the paths, not over a common
+        denominator.
     """
     comp = comp or Compensation()
     f = fig2_symbols(n)
@@ -150,6 +256,19 @@ def numerator(n: int, comp: Compensation | None = None) -> sp.Expr:
         N = (1 + p^2/omega_z0^2)(N3 D1 + SR p N1 D3) prod_i D_i
             - sum_i (S_qi/S_theta) p^2 (1 + p^2/omega_zi^2)
                     (lambda_igi N3 D1 + SR p lambda_rgi N1 D3) prod_(k != i) D_k
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+    comp : Compensation, optional
+        Gyro-path compensation (Appendix B); default none.
+
+    Returns
+    -------
+    sympy.Expr
+        ``N(p)`` expanded in the Fig. 2 symbols; ``N(0) = 1`` without
+        compensation.
     """
     comp = comp or Compensation()
     f = fig2_symbols(n)
@@ -216,6 +335,12 @@ def successive(n: int, order: Sequence[int] | None = None,
     N_start : sympy.Expr, optional
         Replace the rigid-body numerator ``(1 + p^2/omega_z0^2) x rate path``
         (e.g. by an undefined function, to print the general step).
+
+    Returns
+    -------
+    list of Step
+        One step per mode, in ``order``; the last step's ``N`` is the full
+        numerator (unexpanded).
     """
     comp = comp or Compensation()
     f = fig2_symbols(n)

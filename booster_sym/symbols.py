@@ -158,17 +158,38 @@ def _entries(table) -> dict[str, SymbolInfo]:
 
 
 def booster_glossary() -> dict[str, SymbolInfo]:
-    """Booster and nozzle constants (vehicle-file keys at top level)."""
+    """Booster and nozzle constants (vehicle-file keys at top level).
+
+    Returns
+    -------
+    dict of str to SymbolInfo
+        ``T, m, I, l_g, m_n, l_n, I_n, omega_n, zeta_n, SR_rd``, keyed by
+        symbol name, in the glossary's order.
+    """
     return _entries(_BOOSTER)
 
 
 def aero_glossary() -> dict[str, SymbolInfo]:
-    """Lumped aerodynamic and trajectory constants (optional vehicle keys)."""
+    """Lumped aerodynamic and trajectory constants (optional vehicle keys).
+
+    Returns
+    -------
+    dict of str to SymbolInfo
+        ``CNa_qS, CD_qS, l_p, V, a_x, g_cos_beta``, keyed by symbol name.
+    """
     return _entries(_AERO)
 
 
 def variable_glossary() -> dict[str, SymbolInfo]:
-    """Motion variables, the Laplace variable ``p`` and ``epsilon``."""
+    """Motion variables, the Laplace variable ``p`` and ``epsilon``.
+
+    Returns
+    -------
+    dict of str to SymbolInfo
+        The rigid-body, nozzle and gyro variables, ``p`` and ``epsilon``, keyed
+        by symbol name (the mode coordinates ``q_i`` are in
+        :func:`mode_glossary`).
+    """
     return _entries(_VARIABLES)
 
 
@@ -197,7 +218,28 @@ def mode_glossary(i: int) -> dict[str, SymbolInfo]:
 
 @dataclass(frozen=True)
 class ModeSymbols:
-    """The symbols of one bending mode."""
+    """The symbols of one bending mode.
+
+    Attributes
+    ----------
+    i : int
+        Mode number, 1 or larger.
+    omega : sympy.Symbol
+        Undamped natural frequency ``omega_i`` (rad/s).
+    zeta : sympy.Symbol
+        Damping ratio ``zeta_i`` (dimensionless).
+    phi_g : sympy.Symbol
+        Normalized mode deflection at the gimbal ``phi_g_i`` (dimensionless).
+    lambda_g : sympy.Symbol
+        Normalized mode slope at the gimbal ``lambda_g_i`` (1/m).
+    lambda_rg : sympy.Symbol
+        Normalized mode slope at the rate gyro ``lambda_rg_i`` (1/m).
+    lambda_ig : sympy.Symbol
+        Normalized mode slope at the rate-integrating gyro ``lambda_ig_i``
+        (1/m).
+    q : sympy.Symbol
+        Generalized coordinate ``q_i`` (m), a motion variable.
+    """
 
     i: int
     omega: sp.Symbol
@@ -215,13 +257,41 @@ class ModeSymbols:
                 self.lambda_ig)
 
     def lambda_(self, gyro: str) -> sp.Symbol:
-        """Mode slope at the gyro ``"rg"`` or ``"ig"``."""
+        """Mode slope at the gyro ``"rg"`` or ``"ig"``.
+
+        Parameters
+        ----------
+        gyro : {"rg", "ig"}
+            The rate gyro or the rate-integrating gyro.
+
+        Returns
+        -------
+        sympy.Symbol
+            ``lambda_rg_i`` or ``lambda_ig_i`` (1/m).
+
+        Raises
+        ------
+        KeyError
+            For another ``gyro``.
+        """
         return {"rg": self.lambda_rg, "ig": self.lambda_ig}[gyro]
 
 
 @cache
 def mode(i: int) -> ModeSymbols:
-    """Symbols of bending mode ``i`` (1-based)."""
+    """Symbols of bending mode ``i`` (1-based).
+
+    Parameters
+    ----------
+    i : int
+        Mode number, 1 or larger.
+
+    Returns
+    -------
+    ModeSymbols
+        The mode's constants and its coordinate ``q_i`` (cached: the same
+        object for the same ``i``).
+    """
     g = mode_glossary(i)
     return ModeSymbols(i, *(g[b].symbol for b in
                             ("omega", "zeta", "phi_g", "lambda_g", "lambda_rg",
@@ -229,14 +299,37 @@ def mode(i: int) -> ModeSymbols:
 
 
 def modes(n: int) -> tuple[ModeSymbols, ...]:
-    """Symbols of modes 1..n."""
+    """Symbols of modes 1..n.
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes, 0 or larger.
+
+    Returns
+    -------
+    tuple of ModeSymbols
+        ``(mode(1), ..., mode(n))``; empty for ``n = 0``.
+    """
     if n < 0:
         raise ValueError(f"number of modes must be >= 0, got {n}")
     return tuple(mode(i) for i in range(1, n + 1))
 
 
 def glossary(n: int = 0) -> dict[str, SymbolInfo]:
-    """Every glossary entry for a vehicle with ``n`` modes, keyed by symbol name."""
+    """Every glossary entry for a vehicle with ``n`` modes, keyed by symbol name.
+
+    Parameters
+    ----------
+    n : int, default 0
+        Number of bending modes whose entries (``omega_1`` ... ``q_n``) are
+        included.
+
+    Returns
+    -------
+    dict of str to SymbolInfo
+        Booster, aerodynamic and variable entries, then those of modes 1..n.
+    """
     out: dict[str, SymbolInfo] = {}
     out.update(booster_glossary())
     out.update(aero_glossary())
@@ -248,6 +341,17 @@ def glossary(n: int = 0) -> dict[str, SymbolInfo]:
 
 def symbol(name: str) -> sp.Symbol:
     """The symbol of a glossary name (booster, aero, variable or ``base_i``).
+
+    Parameters
+    ----------
+    name : str
+        A glossary name such as ``"T"``, ``"theta_bar"`` or ``"lambda_rg_2"``;
+        mode-indexed names may use any mode number 1 or larger.
+
+    Returns
+    -------
+    sympy.Symbol
+        The symbol, with its sign assumption.
 
     Raises
     ------

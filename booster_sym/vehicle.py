@@ -62,6 +62,7 @@ __all__ = [
     "REQUIRED_KEYS",
     "AERO_KEYS",
     "MODE_KEYS",
+    "mode_key",
     "load_vehicle",
     "vehicle_from_dict",
     "builtin_vehicle",
@@ -231,7 +232,27 @@ class Mode:
         dict of str to float
             ``{"omega_i": ..., "zeta_i": ..., ..., "lambda_ig_i": ...}``.
         """
-        return {f"{key}_{i}": getattr(self, key) for key in MODE_KEYS}
+        return {mode_key(key, i): getattr(self, key) for key in MODE_KEYS}
+
+
+def mode_key(name: str, i: int) -> str:
+    """The value-dict key of mode ``i``'s constant ``name``, e.g. ``omega_2``.
+
+    The one place (with :meth:`Mode.values`) that spells the mode keys of
+    :meth:`Vehicle.values`.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`MODE_KEYS`.
+    i : int
+        1-based mode number.
+
+    Returns
+    -------
+    str
+    """
+    return f"{name}_{i}"
 
 
 def _default_aero() -> dict[str, float]:

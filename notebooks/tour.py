@@ -48,17 +48,37 @@ assert approx.modes[0].a_bar == 1
 # %% [markdown]
 # ## 2. Factor: the zeros of (RF)_b[delta; delta_c''], one mode at a time
 
+# %% [markdown]
+# Every numeric analysis is a method of one system object, `BoosterModel`: a
+# vehicle at a model level ("simplified" = exact A-2, "approximate" = the
+# paper's forms, "full" = the unsimplified A-1). The numbers come from models
+# compiled once and cached on disk (`booster-sym cache info`).
+
 # %%
-from booster_sym.locus import successive_locus  # noqa: E402
-from booster_sym.roots import zeros  # noqa: E402
+from booster_sym import BoosterModel  # noqa: E402
 
 v = builtin_vehicle()
-steps = successive_locus(v.values())
+model = BoosterModel(v)
+steps = model.locus()
 for s in steps:
     print(f"mode {s.mode}: K = {s.K:+.3e} ({s.criterion} deg), "
           f"{len(s.zeros)} zeros")
-direct = zeros(v.values()).values
+direct = model.zeros()
 assert np.allclose(np.sort_complex(steps[-1].zeros), np.sort_complex(direct))
+print("max backward error of the zeros:", model.residuals().max())
+
+# %% [markdown]
+# A batch of vehicles is the same object over arrays: here the thrust swept
+# over +-20 %, all zeros at once.
+
+# %%
+values = {k: np.full(200, x) for k, x in v.values().items()}
+values["T"] = v.T * np.linspace(0.8, 1.2, 200)
+batch = BoosterModel.from_arrays(values, v.n_modes)
+Z = batch.zeros()
+print(Z.shape, "zeros; at nominal thrust:", np.round(Z[100, :3], 3))
+assert np.allclose(BoosterModel.from_arrays(values, v.n_modes).row(100).zeros(),
+                   Z[100], rtol=1e-12)
 
 # %% [markdown]
 # ## 3. Compare: the simplified model against the unsimplified A-1
@@ -66,7 +86,7 @@ assert np.allclose(np.sort_complex(steps[-1].zeros), np.sort_complex(direct))
 # %%
 from booster_sym.compare import compare_levels  # noqa: E402
 
-res = compare_levels(v.values())
+res = compare_levels(BoosterModel(v, "full"))
 for level in ("simplified", "approximate"):
     r = res[level]
     print(f"{level:12s} max zero error {r.zero_errors.max():.2e}, "
@@ -81,7 +101,7 @@ import control  # noqa: E402
 
 from booster_sym.export import relating_models, to_control, to_scipy, to_sympy  # noqa: E402
 
-models = relating_models(v)
+models = relating_models(BoosterModel(v))
 tf = to_control(models["RF_q_1"])
 print(tf)
 w = 20.0

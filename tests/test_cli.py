@@ -41,7 +41,7 @@ def test_analyze_json_contract(capsys):
     data = json.loads(out)
     assert {"vehicle", "model", "I_E", "S_theta", "omega_z0_sq", "modes",
             "poles"} <= set(data)
-    assert data["model"] == "simplified"
+    assert data["level"] == data["model"] == "simplified"
     for m in data["modes"]:
         assert {"a_bar", "l_i", "omega_z_sq", "S_q", "resonance"} <= set(m)
     assert len(data["poles"]) == 2 + 2 * len(data["modes"])
@@ -49,10 +49,10 @@ def test_analyze_json_contract(capsys):
 
 
 def test_analyze_approximate_differs_but_close(capsys):
-    _, a, _ = run(capsys, "analyze", "--json", "--model", "approximate")
+    _, a, _ = run(capsys, "analyze", "--json", "--level", "approximate")
     _, s, _ = run(capsys, "analyze", "--json")
     a, s = json.loads(a), json.loads(s)
-    assert a["modes"][0]["a_bar"] == 1.0
+    assert a["level"] == "approximate" and a["modes"][0]["a_bar"] == 1.0
     assert a["S_theta"] != s["S_theta"]
     assert a["S_theta"] == pytest.approx(s["S_theta"], rel=0.05)
 
@@ -127,7 +127,7 @@ def test_analyze_full_model_json(capsys):
     code, out, _ = run(capsys, "analyze", "--model", "full", "--json")
     assert code == 0
     data = json.loads(out)
-    assert data["model"] == "full" and data["input"] == "delta"
+    assert data["level"] == "full" and data["input"] == "delta"
     assert {"poles", "zeros"} <= set(data)
     code, out, _ = run(capsys, "analyze", "--model", "full", "--input", "delta_a",
                        "--json")

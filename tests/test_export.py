@@ -1,11 +1,12 @@
 """Exports of the relating functions against the engine (booster_sym.export).
 
-References are the engine's own routes: the structured zeros
-(:func:`booster_sym.roots.zeros`) and the independent companion route, the
-Fig. 2 poles of :meth:`NumericModel.evaluate`, the Rosenbrock linear solve
-:func:`booster_sym.roots.transfer` and the lambdified symbolic relating
-functions (sum form of ``RF_delta_c2``), evaluated on the imaginary axis near
-each mode.
+The models are built from a :class:`~booster_sym.model.BoosterModel`.
+References are the engine's own routes, called on the value dicts: the
+structured zeros (:func:`booster_sym.roots.zeros`) and the independent
+companion route, the Fig. 2 poles of :meth:`NumericModel.evaluate`, the
+Rosenbrock linear solve :func:`booster_sym.roots.transfer` and the lambdified
+symbolic relating functions (sum form of ``RF_delta_c2``), evaluated on the
+imaginary axis near each mode.
 
 python-control's polynomial ``poles()``/``zeros()`` are compared with the
 engine's only for one and two modes: with more modes the expanded
@@ -19,6 +20,8 @@ from __future__ import annotations
 import json
 import os
 import runpy
+import subprocess
+import sys
 import warnings
 from collections.abc import Iterable, Mapping
 from pathlib import Path
@@ -29,6 +32,7 @@ import sympy as sp
 from conftest import random_values, vehicle_values
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from reference_symbolic import symbolic_function
 from scipy import signal
 
 from booster_sym.export import (
@@ -36,7 +40,6 @@ from booster_sym.export import (
     ZPK,
     load_export,
     relating_models,
-    symbolic_function,
     symbolic_transfer_function,
     to_control,
     to_scipy,
@@ -44,6 +47,7 @@ from booster_sym.export import (
     to_sympy,
     write_export,
 )
+from booster_sym.model import BoosterModel
 from booster_sym.numeric import ModelWarning, numeric_model
 from booster_sym.roots import transfer, zeros, zeros_companion
 from booster_sym.symbols import p
@@ -51,6 +55,18 @@ from booster_sym.vehicle import builtin_vehicle
 
 RTOL = 1e-9
 RTOL_SS = 1e-8
+LEVELS = {"exact": "simplified", "approx": "approximate"}
+"""The model level whose Fig. 2 form is the key."""
+
+
+def model_of(values: Mapping[str, float], form: str = "exact") -> BoosterModel:
+    """The BoosterModel of a value dict at the level of ``form``."""
+    return BoosterModel.from_values(values, LEVELS[form], name="<values>")
+
+
+def models_of(values: Mapping[str, float], form: str = "exact") -> dict[str, ZPK]:
+    """``relating_models`` of the BoosterModel of a value dict."""
+    return relating_models(model_of(values, form))
 
 
 def worst_relative(ours: Iterable[complex], ref: Iterable[complex]) -> float:
@@ -107,7 +123,7 @@ FORMS = ("exact", "approx")
 
 @pytest.fixture(scope="module")
 def example_models() -> dict[str, ZPK]:
-    return relating_models(EXAMPLE)
+    return relating_models(BoosterModel(EXAMPLE))
 
 
 # --------------------------------------------------------------------------
@@ -118,7 +134,7 @@ def example_models() -> dict[str, ZPK]:
 @pytest.mark.parametrize("form", FORMS)
 def test_structure(values, form):
     n = n_modes(values)
-    models = relating_models(values, form)
+    models = models_of(values, form)
     assert list(models) == (["RF_theta_bar"] + [f"RF_q_{i}" for i in range(1, n + 1)]
                             + ["PF_n", "RF_delta_c2"])
     assert all(z.name == key for key, z in models.items())
@@ -137,7 +153,7 @@ def test_structure(values, form):
 @pytest.mark.parametrize("form", FORMS)
 def test_roots_match_engine(values, form):
     n = n_modes(values)
-    models = relating_models(values, form)
+    models = models_of(values, form)
     fig2 = numeric_model(n, form).evaluate(values)
     c2 = models["RF_delta_c2"]
     assert worst_relative(c2.zeros, zeros(values, form=form).values) <= 1e-12
@@ -156,7 +172,7 @@ def test_roots_match_engine(values, form):
 @pytest.mark.parametrize("values", VEHICLES[:6])
 def test_zeros_match_independent_route(values):
     """RF_delta_c2 zeros against the companion + Newton route."""
-    got = relating_models(values)["RF_delta_c2"].zeros
+    got = models_of(values)["RF_delta_c2"].zeros
     assert worst_relative(got, zeros_companion(values).values) <= RTOL
 
 
@@ -164,7 +180,7 @@ def test_zeros_match_independent_route(values):
 @pytest.mark.parametrize("form", FORMS)
 def test_frequency_response_matches_engine(values, form):
     n = n_modes(values)
-    models = relating_models(values, form)
+    models = models_of(values, form)
     for pv in probe_points(values):
         for key, z in models.items():
             ref = complex(symbolic_function(key, n, form)(pv, values))
@@ -178,7 +194,7 @@ def test_frequency_response_matches_engine(values, form):
 def test_random_vehicles_match_engine(values, form):
     """Hypothesis: zeros, poles and response against the engine, n = 0 .. 4."""
     n = n_modes(values)
-    models = relating_models(values, form)
+    models = models_of(values, form)
     c2 = models["RF_delta_c2"]
     assert worst_relative(c2.zeros, zeros(values, form=form).values) <= 1e-12
     fig2 = numeric_model(n, form).evaluate(values)
@@ -212,7 +228,7 @@ def test_degenerate_modes():
     values["lambda_g_2"] = 1.5 * values["m"] * values["omega_2"] ** 2 / (
         values["T"] * values["phi_g_2"])  # a_bar_2 < 0: divergent mode
     with pytest.warns(ModelWarning):
-        models = relating_models(values)
+        models = models_of(values)
     assert models["RF_q_1"].zeros == ()
     assert all(q.imag == 0 for q in models["RF_q_2"].poles)
     assert max(q.real for q in models["RF_q_2"].poles) > 0
@@ -227,6 +243,59 @@ def test_degenerate_modes():
 def test_bad_form():
     with pytest.raises(ValueError, match="exact, approx"):
         relating_models(EXAMPLE, "rough")
+    with pytest.raises(ValueError, match="conflicts"):
+        relating_models(BoosterModel(EXAMPLE, "approximate"), "exact")
+    with pytest.raises(ValueError, match="'full'"):
+        relating_models(BoosterModel(EXAMPLE, "full"))
+    with pytest.raises(TypeError, match="BoosterModel"):
+        relating_models(3.0)
+
+
+@pytest.mark.parametrize("name", ["example", "tail_wags_dog", "paper_example",
+                                  "rigid"])
+@pytest.mark.parametrize("form", FORMS)
+def test_model_equals_vehicle(name, form):
+    """relating_models(BoosterModel) equals the deprecated Vehicle and mapping
+    calls, exactly, and the form of the model's level is used."""
+    vehicle = builtin_vehicle(name)
+    model = BoosterModel(vehicle, LEVELS[form])
+    assert model.form == form
+    ours = relating_models(model)
+    with pytest.warns(DeprecationWarning, match="BoosterModel"):
+        old = relating_models(vehicle, form)
+    with pytest.warns(DeprecationWarning, match="BoosterModel"):
+        from_dict = relating_models(vehicle.values(), form)
+    assert ours == old == from_dict  # ZPK values: zeros, poles, gain, name
+    assert relating_models(model, form) == ours
+    assert relating_models(BoosterModel.from_values(vehicle.values(),
+                                                    LEVELS[form])) == ours
+    # the model's own numbers: Fig. 2 poles, zeros and value at a point
+    c2 = ours["RF_delta_c2"]
+    assert worst_relative(c2.zeros, model.zeros()) <= 1e-14
+    assert worst_relative(c2.poles, model.poles()) <= 1e-14
+    for pv in probe_points(vehicle.values()):
+        assert relerr(c2(pv), model(pv)) <= RTOL, pv
+
+
+def test_batch_model_is_rejected():
+    batch = BoosterModel.from_arrays(
+        {k: [x, x] for k, x in EXAMPLE.values().items()}, EXAMPLE.n_modes)
+    with pytest.raises(ValueError, match="per vehicle"):
+        relating_models(batch)
+    assert relating_models(batch.row(1)) == relating_models(BoosterModel(EXAMPLE))
+
+
+def test_numeric_side_does_not_import_sympy():
+    """ZPK, conversions and files need no sympy; the symbolic names are lazy."""
+    code = ("import sys\n"
+            "from booster_sym.export import ZPK, load_export, to_control, "
+            "to_scipy, to_statespace, write_export\n"
+            "assert 'sympy' not in sys.modules, 'sympy imported'\n"
+            "from booster_sym.export import to_sympy\n"
+            "assert 'sympy' in sys.modules\n")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
 
 
 # --------------------------------------------------------------------------
@@ -237,7 +306,7 @@ def test_bad_form():
 @pytest.mark.parametrize("form", FORMS)
 def test_control_poles_zeros_small_n(seed, n, form):
     values = random_vehicle(seed, n, aero=seed % 2 == 0)
-    for key, z in relating_models(values, form).items():
+    for key, z in models_of(values, form).items():
         tf = to_control(z)
         assert worst_relative(tf.poles(), z.poles) <= RTOL, key
         assert worst_relative(tf.zeros(), z.zeros) <= RTOL, key
@@ -246,7 +315,7 @@ def test_control_poles_zeros_small_n(seed, n, form):
 @pytest.mark.parametrize("values", VEHICLES)
 def test_control_frequency_response(values):
     """All n: the TransferFunction evaluated near each mode (not its roots)."""
-    models = relating_models(values)
+    models = models_of(values)
     for pv in probe_points(values):
         for key, z in models.items():
             assert relerr(to_control(z)(pv), z(pv)) <= RTOL_SS, (key, pv)
@@ -262,7 +331,7 @@ def test_control_signal_names(example_models):
 @pytest.mark.parametrize("values", VEHICLES + [
     pytest.param(random_vehicle(41, 12, aero=True), id="random-n12")])
 def test_statespace(values):
-    models = relating_models(values)
+    models = models_of(values)
     for key, z in models.items():
         if key == "RF_delta_c2":
             z = z.with_rolloff(1e-3)
@@ -287,7 +356,7 @@ def test_statespace_improper_rf_delta_c2(example_models):
 def test_statespace_without_rate_gyro_is_proper():
     values = random_vehicle(51, 2)
     values["SR_rd"] = 0.0
-    c2 = relating_models(values)["RF_delta_c2"]
+    c2 = models_of(values)["RF_delta_c2"]
     assert c2.relative_degree == 0
     ss = to_statespace(c2)
     assert ss.nstates == 6
@@ -298,7 +367,7 @@ def test_statespace_without_rate_gyro_is_proper():
 def test_statespace_cancels_unsensed_mode():
     values = random_vehicle(52, 3)
     values["lambda_ig_2"] = values["lambda_rg_2"] = 0.0  # mode 2 not sensed
-    c2 = relating_models(values)["RF_delta_c2"]
+    c2 = models_of(values)["RF_delta_c2"]
     ss = to_statespace(c2, rolloff=1e-3)
     assert ss.nstates == len(c2.poles) + 1 - 2
     for pv in probe_points(values):
@@ -311,7 +380,7 @@ def test_statespace_cancels_unsensed_mode():
 
 @pytest.mark.parametrize("values", VEHICLES)
 def test_scipy(values):
-    for key, z in relating_models(values).items():
+    for key, z in models_of(values).items():
         s = to_scipy(z)
         assert isinstance(s, signal.ZerosPolesGain)
         assert worst_relative(s.zeros, z.zeros) == 0.0
@@ -326,7 +395,7 @@ def test_scipy(values):
 @pytest.mark.parametrize("n", [1, 2])
 def test_scipy_to_tf_small_n(n):
     values = random_vehicle(60 + n, n)
-    for key, z in relating_models(values).items():
+    for key, z in models_of(values).items():
         tf = to_scipy(z).to_tf()
         for pv in probe_points(values):
             h = np.polyval(tf.num, pv) / np.polyval(tf.den, pv)
@@ -335,7 +404,7 @@ def test_scipy_to_tf_small_n(n):
 
 @pytest.mark.parametrize("values", VEHICLES[:5])
 def test_sympy_numeric(values):
-    for key, z in relating_models(values).items():
+    for key, z in models_of(values).items():
         tf = to_sympy(z)
         assert tf.var == p
         f = sp.lambdify(p, tf.to_expr(), modules="numpy")
@@ -347,7 +416,7 @@ def test_sympy_numeric(values):
 @pytest.mark.parametrize("form", FORMS)
 def test_symbolic_transfer_function(n, form):
     values = random_vehicle(70 + n, n, aero=True)
-    models = relating_models(values, form)
+    models = models_of(values, form)
     for key, z in models.items():
         tf = symbolic_transfer_function(key, n, form)
         assert tf.var == p
@@ -388,8 +457,14 @@ def same_models(a: Mapping[str, ZPK], b: Mapping[str, ZPK]) -> None:
 
 @pytest.mark.parametrize("form", FORMS)
 def test_json_round_trip(tmp_path, form):
-    out = write_export(EXAMPLE, "json", tmp_path / "ex.json", form=form)
+    out = write_export(BoosterModel(EXAMPLE, LEVELS[form]), "json",
+                       tmp_path / "ex.json")
     assert out == tmp_path / "ex.json"
+    # the CLI's call (a Vehicle and a form) writes the same file, quietly
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        cli = write_export(EXAMPLE, "json", tmp_path / "cli.json", form)
+    assert cli.read_bytes() == out.read_bytes()
     doc = json.loads(out.read_text())
     assert doc["vehicle"] == "example" and doc["form"] == form
     assert "rad/s" in doc["units"] and doc["variable"] == "p"
@@ -398,7 +473,7 @@ def test_json_round_trip(tmp_path, form):
     assert all(len(pair) == 2 for pair in f["zeros"])
     data = load_export(out)
     assert (data.fmt, data.vehicle, data.form) == ("json", "example", form)
-    same_models(relating_models(EXAMPLE, form), data.models)
+    same_models(relating_models(BoosterModel(EXAMPLE, LEVELS[form])), data.models)
 
 
 def test_mat_round_trip(tmp_path):
@@ -411,13 +486,13 @@ def test_mat_round_trip(tmp_path):
     assert mat["PF_n_k"].shape == (1, 1)
     data = load_export(out)
     assert (data.fmt, data.vehicle, data.form) == ("mat", "example", "exact")
-    same_models(relating_models(EXAMPLE), data.models)
+    same_models(relating_models(BoosterModel(EXAMPLE)), data.models)
 
 
 def test_mat_rigid_vehicle(tmp_path):
     rigid = builtin_vehicle("rigid")
-    data = load_export(write_export(rigid, "mat", tmp_path / "r.mat"))
-    same_models(relating_models(rigid), data.models)
+    data = load_export(write_export(BoosterModel(rigid), "mat", tmp_path / "r.mat"))
+    same_models(relating_models(BoosterModel(rigid)), data.models)
     assert data.models["PF_n"].zeros == ()
 
 
@@ -427,7 +502,7 @@ def test_python_module_round_trip(tmp_path, fmt):
     write_export(EXAMPLE, fmt, path)
     data = load_export(path)
     assert (data.fmt, data.vehicle) == (fmt, "example")
-    models = relating_models(EXAMPLE)
+    models = relating_models(BoosterModel(EXAMPLE))
     same_models(models, data.models)
     rebuilt = data.objects()
     module = runpy.run_path(str(path))  # the standalone module
@@ -466,6 +541,9 @@ def test_unknown_format_is_rejected(tmp_path):
     assert not target.exists() and list(tmp_path.iterdir()) == []
     with pytest.raises(ValueError, match="form"):
         write_export(EXAMPLE, "json", target, form="rough")
+    with pytest.raises(ValueError, match="conflicts"):
+        write_export(BoosterModel(EXAMPLE), "json", target, form="approx")
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_write_is_atomic(tmp_path, monkeypatch):
@@ -512,7 +590,7 @@ def test_load_does_not_execute(tmp_path):
     write_export(EXAMPLE, "control", path)
     text = path.read_text() + "\nraise SystemExit('executed')\n"
     path.write_text(text)
-    same_models(relating_models(EXAMPLE), load_export(path).models)
+    same_models(relating_models(BoosterModel(EXAMPLE)), load_export(path).models)
 
 
 def test_odd_vehicle_name_gives_valid_module(tmp_path):
@@ -524,9 +602,12 @@ def test_odd_vehicle_name_gives_valid_module(tmp_path):
 
 
 def test_approx_form_differs(tmp_path):
-    exact = relating_models(EXAMPLE, "exact")["RF_delta_c2"]
-    approx = relating_models(EXAMPLE, "approx")["RF_delta_c2"]
+    exact = relating_models(BoosterModel(EXAMPLE, "simplified"))["RF_delta_c2"]
+    approx = relating_models(BoosterModel(EXAMPLE, "approximate"))["RF_delta_c2"]
     assert worst_relative(approx.zeros, exact.zeros) > 1e-4
     data = load_export(write_export(EXAMPLE, "json", Path(tmp_path) / "a.json",
                                     form="approx"))
     assert data.models["RF_delta_c2"] == approx
+    data = load_export(write_export(BoosterModel(EXAMPLE, "approximate"), "json",
+                                    Path(tmp_path) / "b.json"))
+    assert data.form == "approx" and data.models["RF_delta_c2"] == approx

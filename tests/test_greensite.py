@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 import tomllib
 import warnings
 from importlib import resources
@@ -300,3 +302,51 @@ def test_write_vehicle_toml_escapes_strings(tmp_path: Path) -> None:
     v = greensite_vehicle(10).replace(name='odd "name" \\', source='a\tb "c"\nd')
     back = _load_quietly(write_vehicle_toml(v, tmp_path / "odd.toml"))
     assert back.name == v.name and back.source == v.source
+
+
+def test_toml_round_trips_through_tomllib() -> None:
+    """tomllib reads back exactly the vehicle's dictionary, and tomli_w wrote it."""
+    import tomli_w
+
+    vehicles = [greensite_vehicle(t) for t in (0, 72.5, 150)]
+    vehicles += [tail_wags_dog_vehicle(),
+                 greensite_vehicle(10).replace(name='odd "name" \\',
+                                               source='a\tb "c"\nd \u00e9')]
+    for v in vehicles:
+        text = vehicle_toml_text(v, comment="title\nsecond line")
+        assert tomllib.loads(text) == v.to_dict(), v.name
+        body = text[text.index("\n\n") + 2:]  # after the comment header
+        assert body == tomli_w.dumps(v.to_dict())
+        header = text[:text.index("\n\n")].splitlines()
+        assert header[:2] == ["# title", "# second line"]
+        assert all(line.startswith("#") for line in header)
+        assert "# Units (SI):" in header
+        assert any(line.split()[1:] == ["modes.lambda_g", "1/m"] for line in header)
+    assert tomllib.loads(vehicle_toml_text(vehicles[0])) == vehicles[0].to_dict()
+
+
+def test_toml_rejects_non_finite() -> None:
+    v = greensite_vehicle(40).replace(T=float("nan"))
+    with pytest.raises(ValueError, match="non-finite"):
+        vehicle_toml_text(v)
+
+
+def test_module_command_regenerates_shipped_files(tmp_path: Path) -> None:
+    """``python -m booster_sym.greensite DIR`` writes the shipped files byte for
+    byte (the shipped ones are up to date), and their values equal the code's."""
+    res = subprocess.run([sys.executable, "-m", "booster_sym.greensite",
+                          str(tmp_path)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    written = sorted(p.name for p in tmp_path.iterdir())
+    assert written == sorted(f"{name}.toml" for name in SHIPPED)
+    assert res.stdout.split() == [str(tmp_path / f"{name}.toml") for name in SHIPPED]
+    for name in SHIPPED:
+        fresh = (tmp_path / f"{name}.toml").read_text("utf-8")
+        shipped = (VEHICLES / f"{name}.toml").read_text("utf-8")
+        assert fresh == shipped, f"{name}.toml is stale: regenerate it"
+        assert tomllib.loads(shipped) == tomllib.loads(fresh)
+    for t in SHIPPED_TIMES:
+        raw = tomllib.loads((VEHICLES / f"greensite_t{t:03d}.toml").read_text("utf-8"))
+        assert raw == greensite_vehicle(t).to_dict()
+    raw = tomllib.loads((VEHICLES / "tail_wags_dog.toml").read_text("utf-8"))
+    assert raw == tail_wags_dog_vehicle().to_dict()

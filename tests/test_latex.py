@@ -330,8 +330,53 @@ def test_write_latex_is_atomic(tmp_path):
 
 
 def test_compile_pdf_without_engine(tmp_path, monkeypatch):
-    monkeypatch.setattr(L.shutil, "which", lambda name: None)
+    from booster_sym.latex import pdf as latex_pdf
+
+    monkeypatch.setattr(latex_pdf.shutil, "which", lambda name: None)
     assert L.compile_pdf(tmp_path / "x.tex") is None
+
+
+# --------------------------------------------------------------------------
+# the package layout
+
+
+_PUBLIC = {
+    "typeset": ("symbol_names", "tex"),
+    "layout": ("BUDGET", "strip_layout", "escape_text"),
+    "items": ("Emitted", "errata_for", "footnote_text", "TEXT_ERRATA_ITEMS"),
+    "summaries": ("equation_latex", "summary_A1", "summary_A2", "fig2",
+                  "summary1", "emitted"),
+    "document": ("latex_document", "write_latex"),
+    "pdf": ("ENGINES", "compile_pdf"),
+}
+
+
+def test_public_names_are_reexported():
+    """Every public name of booster_sym.latex is its module's object."""
+    import importlib
+
+    for module, names in _PUBLIC.items():
+        mod = importlib.import_module(f"booster_sym.latex.{module}")
+        for name in names:
+            assert getattr(L, name) is getattr(mod, name), (module, name)
+    assert set(L.__all__) <= {n for names in _PUBLIC.values() for n in names}
+    assert set(L.__all__) <= set(dir(L))
+    with pytest.raises(AttributeError):
+        L.no_such_name  # noqa: B018
+
+
+def test_pdf_and_text_escapes_need_no_sympy():
+    """compile_pdf and escape_text (the report's imports) load without sympy."""
+    import subprocess
+    import sys
+
+    code = ("import sys\n"
+            "from booster_sym.latex import compile_pdf, escape_text, strip_layout\n"
+            "assert 'sympy' not in sys.modules, 'sympy imported'\n"
+            "assert escape_text('a_b') == 'a\\\\_b'\n")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
 
 
 _NO_PDFLATEX = "pdflatex not on PATH (Debian: texlive-latex-base, " \

@@ -170,3 +170,43 @@ def test_exports_from_the_model():
     assert m.to_sympy("PF_n") is not None
     with pytest.raises(ValueError, match="unknown relating function"):
         m.to_control("RF_nope")
+
+
+@pytest.mark.parametrize("level, form", [("simplified", "exact"),
+                                         ("approximate", "approx")])
+def test_relating_functions_equal_the_symbolic_ones(level, form, rng):
+    """The compiled paths against sympy's own evaluation of the n-mode forms."""
+    import sympy as sp
+
+    from booster_sym.relating import relating_functions
+    from booster_sym.symbols import p as p_symbol
+
+    values = random_values(rng, 2)
+    m = BoosterModel.from_values(values, level)
+    funcs = relating_functions(2, form).functions()
+    funcs["RF_delta_c2"] = relating_functions(2, form).RF_delta_c2()
+    for name, expr in funcs.items():
+        subs = {s: values[s.name] for s in expr.free_symbols if s != p_symbol}
+        for pv in (0.3 + 2j, -1.5 + 35j):
+            ref = complex(sp.N(expr.subs(subs).subs(p_symbol, pv), 30))
+            assert complex(m.relating_function(name)(pv)) == pytest.approx(
+                ref, rel=1e-11), name
+    with pytest.raises(ValueError, match="unknown relating function"):
+        m.relating_function("RF_q_3")
+
+
+def test_exports_import_no_sympy(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, BOOSTER_SYM_CACHE=str(tmp_path))
+    code = ("import sys; from booster_sym.export import relating_models; "
+            "from booster_sym.model import BoosterModel; "
+            "from booster_sym.vehicle import builtin_vehicle; "
+            "relating_models(BoosterModel(builtin_vehicle())); "
+            "print('sympy' in sys.modules)")
+    runs = [subprocess.run([sys.executable, "-c", code], capture_output=True,
+                           text=True, check=True, env=env) for _ in range(2)]
+    assert runs[0].stdout.strip() == "True"   # cold cache: derived once
+    assert runs[1].stdout.strip() == "False"  # warm: numbers only

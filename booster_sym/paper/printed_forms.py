@@ -129,13 +129,23 @@ D_3 = sp.Function("D_3")(p)
 
 
 def literal(name: str) -> sp.Symbol:
-    """A symbol that exists only because the print (or its OCR) shows it.
+    r"""A symbol that exists only because the print (or its OCR) shows it.
 
     Plain and assumption-free, so it never equals a glossary symbol. Names used:
     ``n`` (Fig. 2 ``n l_g``; Eq. 1-7b exponent ``n-1``), ``T_phi_g_<i>``
-    (``T_{\\phi_{g_i}}``, a subscripted T), ``l_n<i>`` (``l_{ni}``),
+    (``T_{\phi_{g_i}}``, a subscripted T), ``l_n<i>`` (``l_{ni}``),
     ``omega_bar_<i>``, ``sigma_bar_<i>``, ``alpha_bar_<i>``, ``lambda_1g_<i>``
-    (``\\lambda_{1g i}``), ``phi_theta_<i>``, ``lambda_theta_<i>``.
+    (``\lambda_{1g i}``), ``phi_theta_<i>``, ``lambda_theta_<i>``.
+
+    Parameters
+    ----------
+    name : str
+        The symbol's name, as listed above.
+
+    Returns
+    -------
+    sympy.Symbol
+        A symbol without assumptions.
     """
     return sp.Symbol(name)
 
@@ -144,27 +154,68 @@ def literal(name: str) -> sp.Symbol:
 
 
 def i_e() -> sp.Expr:
-    """``I_E = I_n + m_n l_n l_g`` (glossary)."""
+    """``I_E = I_n + m_n l_n l_g`` (glossary).
+
+    Returns
+    -------
+    sympy.Expr
+        ``I_E`` (kg m^2) in primary symbols.
+    """
     return I_n + m_n * l_n * l_g
 
 
 def l_mode(M: ModeSymbols) -> sp.Expr:
-    """``l_i = l_n phi_gi - (I_n/m_n) lambda_gi`` (glossary)."""
+    """``l_i = l_n phi_gi - (I_n/m_n) lambda_gi`` (glossary).
+
+    Parameters
+    ----------
+    M : ModeSymbols
+        The symbols of bending mode ``i``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``l_i`` (m) in primary symbols.
+    """
     return l_n * M.phi_g - I_n / m_n * M.lambda_g
 
 
 def s_theta() -> sp.Expr:
-    """``S_b[delta; theta'']``, Fig. 2 exact form with ``n l_g`` read ``m l_g``."""
+    """``S_b[delta; theta'']``, Fig. 2 exact form with ``n l_g`` read ``m l_g``.
+
+    Returns
+    -------
+    sympy.Expr
+        The rigid-body gain (1/s^2) in primary symbols.
+    """
     return -(T * l_g / I_b) * (1 + m_n * l_n / (m * l_g))
 
 
 def omega_z0_sq() -> sp.Expr:
-    """``omega_z0^2 = -S_b[delta; theta''] I / I_E`` (Fig. 2)."""
+    """``omega_z0^2 = -S_b[delta; theta''] I / I_E`` (Fig. 2).
+
+    Returns
+    -------
+    sympy.Expr
+        The rigid-body tail-wags-dog frequency squared (rad^2/s^2) in primary
+        symbols.
+    """
     return -s_theta() * I_b / i_e()
 
 
 def a_bar(M: ModeSymbols) -> sp.Expr:
-    """``a_bar_i = 1 - T phi_gi lambda_gi / (m omega_i^2)``."""
+    """``a_bar_i = 1 - T phi_gi lambda_gi / (m omega_i^2)``.
+
+    Parameters
+    ----------
+    M : ModeSymbols
+        The symbols of bending mode ``i``.
+
+    Returns
+    -------
+    sympy.Expr
+        The dimensionless ``a_bar_i`` in primary symbols.
+    """
     return 1 - T * M.phi_g * M.lambda_g / (m * M.omega**2)
 
 
@@ -174,17 +225,52 @@ def _thrust_force(M: ModeSymbols) -> sp.Expr:
 
 
 def omega_z_sq(M: ModeSymbols) -> sp.Expr:
-    """``omega_zi^2`` of Fig. 2, exact, with ``l_ni`` read ``l_n``."""
+    """``omega_zi^2`` of Fig. 2, exact, with ``l_ni`` read ``l_n``.
+
+    Parameters
+    ----------
+    M : ModeSymbols
+        The symbols of bending mode ``i``.
+
+    Returns
+    -------
+    sympy.Expr
+        The mode's tail-wags-dog frequency squared (rad^2/s^2) in primary
+        symbols.
+    """
     return _thrust_force(M) / (m_n * l_mode(M))
 
 
 def s_q(M: ModeSymbols) -> sp.Expr:
-    """``S_b[delta; q_i]`` of Fig. 2, exact, with ``omega-bar_i`` read ``a_bar_i``."""
+    """``S_b[delta; q_i]`` of Fig. 2, exact, with ``omega-bar_i`` read ``a_bar_i``.
+
+    Parameters
+    ----------
+    M : ModeSymbols
+        The symbols of bending mode ``i``.
+
+    Returns
+    -------
+    sympy.Expr
+        The mode's static gain (m/rad) in primary symbols.
+    """
     return -(_thrust_force(M) / (m * M.omega**2 * a_bar(M)))
 
 
 def char_poly(M: ModeSymbols) -> sp.Expr:
-    """``1 + 2 zeta_i p / (a_bar_i omega_i) + p^2 / (a_bar_i omega_i^2)``."""
+    """``1 + 2 zeta_i p / (a_bar_i omega_i) + p^2 / (a_bar_i omega_i^2)``.
+
+    Parameters
+    ----------
+    M : ModeSymbols
+        The symbols of bending mode ``i``.
+
+    Returns
+    -------
+    sympy.Expr
+        The mode's characteristic polynomial in ``p``, normalized to 1 at
+        ``p = 0``, with :func:`a_bar` expanded.
+    """
     ab = a_bar(M)
     return 1 + 2 * M.zeta * p / (ab * M.omega) + p**2 / (ab * M.omega**2)
 
@@ -927,6 +1013,13 @@ def forms(n_modes: int = 2) -> dict[str, PrintedForm]:
     Returns
     -------
     dict of str to PrintedForm
+        Every transcribed item, by its key (``"fig2.S_theta"``, ``"A2-5"``,
+        ``"1-7b"``, ...).
+
+    Raises
+    ------
+    ValueError
+        If ``n_modes < 1``, or two items share a key.
     """
     if n_modes < 1:
         raise ValueError(f"n_modes must be >= 1, got {n_modes}")

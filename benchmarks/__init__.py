@@ -1,0 +1,1 @@
+"""Speed and memory benchmarks of booster-sym: ``python -m benchmarks``."""

@@ -1,0 +1,232 @@
+"""The Fig. 2 relating functions of a :class:`~booster_sym.model.BoosterModel` as ZPK.
+
+:func:`relating_models` reads everything from the model:
+
+* the poles are the Fig. 2 poles of :meth:`BoosterModel.fig2`
+  (``p^2`` and the mode quadratics; the nozzle quadratic for ``PF_n``);
+* the zeros of the second-order paths are the roots of ``p^2 + omega_z^2``
+  (:func:`booster_sym.numeric.quadratic_roots`; none where ``l_i = 0``), the
+  zeros of ``RF_delta_c2`` those of :meth:`BoosterModel.zero_set` (the
+  structured root finder: its numerator has degree ``2n + 3`` with
+  coefficients spanning many decades, so it is never expanded);
+* the gain is fitted at an off-axis test point ``p_t`` (the candidate
+  farthest, relative to ``|p_t|``, from every zero and pole) so that the
+  model equals :meth:`BoosterModel.relating_function` there (the compiled
+  Fig. 2 paths; ``model(p_t)`` for ``RF_delta_c2``). No sympy is imported.
+
+:func:`signals` names the input, output and units of each function.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
+
+from booster_sym.export.zpk import ZPK, conjugate_closed, evaluation_point
+from booster_sym.numeric import MODELS, quadratic_roots
+
+__all__ = ["relating_models", "as_model", "signals", "check_form", "FORMS",
+           "FUNCTION_SIGNALS"]
+
+FORMS: tuple[str, ...] = ("exact", "approx")
+"""The Fig. 2 forms (``BoosterModel.form`` of the two simplified levels)."""
+
+_LEVEL_OF_FORM = {form: level for level, form in MODELS.items()}
+
+FUNCTION_SIGNALS: dict[str, tuple[str, str, str, str]] = {
+    "RF_theta_bar": ("delta", "theta_bar", "rad/rad",
+                     "(RF)_b[delta; theta_bar]: rigid-body attitude per nozzle "
+                     "angle"),
+    "RF_q": ("delta", "q_{i}", "m/rad",
+             "(RF)_b[delta; q_{i}]: bending mode {i} per nozzle angle"),
+    "PF_n": ("delta_a", "delta", "rad/rad",
+             "(PF)_n[delta_a; delta]: nozzle angle per actuator output"),
+    "RF_delta_c2": ("delta", "delta_c2", "rad/rad",
+                    "(RF)_b[delta; delta_c''] of Eq. 1-1: integrating gyro plus "
+                    "SR_rd times rate gyro, per nozzle angle"),
+}
+"""``(input, output, units, description)`` per function (``RF_q`` for every
+``RF_q_i``, with ``{i}`` the mode number)."""
+
+
+def signals(name: str) -> tuple[str, str, str, str]:
+    """``(input, output, units, description)`` of a relating function.
+
+    Parameters
+    ----------
+    name : str
+        ``"RF_theta_bar"``, ``"RF_q_i"``, ``"PF_n"``, ``"RF_delta_c2"``; any
+        other name gives ``("u", "y", "", name)``.
+
+    Returns
+    -------
+    tuple of str
+    """
+    if name.startswith("RF_q_"):
+        i = name[len("RF_q_"):]
+        inp, outp, units, description = FUNCTION_SIGNALS["RF_q"]
+        return inp, outp.format(i=i), units, description.format(i=i)
+    if name in FUNCTION_SIGNALS:
+        return FUNCTION_SIGNALS[name]
+    return ("u", "y", "", name)
+
+
+def check_form(form: str) -> None:
+    """Check a Fig. 2 form name.
+
+    Parameters
+    ----------
+    form : str
+
+    Raises
+    ------
+    ValueError
+        One line naming the forms, unless ``form`` is ``"exact"`` or
+        ``"approx"``.
+    """
+    if form not in FORMS:
+        raise ValueError(f"form must be one of {', '.join(FORMS)}, got {form!r}")
+
+
+def as_model(source: Any, form: str | None = None, *, what: str = "relating_models",
+             warn: bool = True, stacklevel: int = 3) -> Any:
+    """The :class:`~booster_sym.model.BoosterModel` an export reads.
+
+    Parameters
+    ----------
+    source : BoosterModel, Vehicle or mapping
+        A model is used as it is. A :class:`~booster_sym.vehicle.Vehicle` or a
+        value mapping (deprecated) becomes ``BoosterModel`` at the level of
+        ``form``.
+    form : {"exact", "approx"}, optional
+        Default ``"exact"`` for a vehicle or mapping; for a model, the model's
+        own form (another one is an error).
+    what : str
+        The caller's name, for the messages.
+    warn : bool
+        Issue a :class:`DeprecationWarning` for a vehicle or a mapping.
+    stacklevel : int
+        Of that warning (3: the caller of the function calling this one).
+
+    Returns
+    -------
+    BoosterModel
+        One vehicle at the simplified or approximate level.
+
+    Raises
+    ------
+    ValueError
+        An unknown form, a form other than the model's, a batch or a full-level
+        model.
+    TypeError
+        For anything else.
+    """
+    from booster_sym.model import BoosterModel
+
+    if form is not None:
+        check_form(form)
+    if isinstance(source, BoosterModel):
+        model = source
+        if form is not None and form != model.form:
+            raise ValueError(f"{what}: form {form!r} conflicts with the model's "
+                             f"level {model.level!r} (form {model.form!r})")
+    else:
+        level = _LEVEL_OF_FORM[form or "exact"]
+        if hasattr(source, "values") and hasattr(source, "modes"):
+            kind = "a Vehicle"
+            model = BoosterModel(source, level)
+        elif isinstance(source, Mapping):
+            kind = "a value mapping"
+            model = BoosterModel.from_values(source, level, name="<values>")
+        else:
+            raise TypeError(f"{what}: expected a BoosterModel, got "
+                            f"{type(source).__name__}")
+        if warn:
+            warnings.warn(f"{what}({kind}, form) is deprecated; pass "
+                          f"BoosterModel(vehicle, level) instead",
+                          DeprecationWarning, stacklevel=stacklevel)
+    if model.batch:
+        raise ValueError(f"{what} is per vehicle: take model.row(k) of a batch")
+    if model.level == "full":
+        raise ValueError(f"{what}: the Fig. 2 relating functions exist at the "
+                         "'simplified' and 'approximate' levels, not 'full'")
+    return model
+
+
+def _fit(name: str, zs: Iterable[complex], ps: Iterable[complex],
+         f: Callable[[complex], complex], scale: float) -> ZPK:
+    """The ZPK with these roots whose value at a test point equals ``f``."""
+    zs, ps = conjugate_closed(zs), conjugate_closed(ps)
+    pt = evaluation_point(zs + ps, scale)
+    unit = ZPK(zs, ps, 1.0)(pt)
+    k = complex(f(pt)) / unit
+    if not (math.isfinite(k.real) and abs(k.imag) <= 1e-6 * abs(k)):
+        raise ArithmeticError(f"{name}: inconsistent gain {k!r} at p = {pt!r}")
+    return ZPK(zs, ps, k.real, name)
+
+
+def _z_pair(omega_z_sq: float | None) -> tuple[complex, ...]:
+    """Roots of ``p^2 + omega_z^2`` (none where the zero is missing)."""
+    if omega_z_sq is None or not math.isfinite(omega_z_sq):
+        return ()
+    return tuple(quadratic_roots(0.0, float(omega_z_sq)))
+
+
+def relating_models(model: Any, form: str | None = None) -> dict[str, ZPK]:
+    """The Fig. 2 relating functions of a vehicle as :class:`ZPK` models.
+
+    Parameters
+    ----------
+    model : BoosterModel
+        One vehicle at the ``"simplified"`` (exact Fig. 2 forms) or
+        ``"approximate"`` level. A :class:`~booster_sym.vehicle.Vehicle` (or
+        its value mapping) is still accepted, with a
+        :class:`DeprecationWarning`, for one release.
+    form : {"exact", "approx"}, optional
+        Only with a vehicle or mapping: the Fig. 2 form (default
+        ``"exact"``). With a model it must be omitted or equal ``model.form``.
+
+    Returns
+    -------
+    dict of str to ZPK
+        Keys ``"RF_theta_bar"`` (theta_bar/delta), ``"RF_q_1"`` ..
+        ``"RF_q_n"`` (q_i/delta), ``"PF_n"`` (delta/delta_a) and
+        ``"RF_delta_c2"`` ((RF)_b[delta; delta_c'']), in that order.
+
+    Warns
+    -----
+    booster_sym.numeric.ModelWarning
+        For degenerate modes (``l_i = 0``: no zeros for ``RF_q_i``;
+        ``a_bar_i <= 0``: real poles).
+
+    Examples
+    --------
+    >>> from booster_sym.model import BoosterModel
+    >>> from booster_sym.vehicle import builtin_vehicle
+    >>> models = relating_models(BoosterModel(builtin_vehicle(), "simplified"))
+    >>> list(models)[-1], models["RF_delta_c2"].relative_degree
+    ('RF_delta_c2', -1)
+    """
+    model = as_model(model, form)
+    fig2 = model.fig2()
+    omega = model.mode_array("omega")
+    w_ref = float(model.reference_frequency())
+
+    def sym(name: str) -> Callable[[complex], complex]:
+        f = model.relating_function(name)
+        return lambda pv: complex(f(pv))
+
+    out: dict[str, ZPK] = {}
+    out["RF_theta_bar"] = _fit("RF_theta_bar", _z_pair(fig2.omega_z0_sq),
+                               (0j, 0j), sym("RF_theta_bar"), w_ref)
+    for M in fig2.modes:
+        name = f"RF_q_{M.i}"
+        out[name] = _fit(name, _z_pair(M.omega_z_sq), M.poles, sym(name),
+                         float(omega[M.i - 1]))
+    out["PF_n"] = _fit("PF_n", (), fig2.nozzle_poles, sym("PF_n"),
+                       float(model.constant("omega_n")))
+    out["RF_delta_c2"] = _fit("RF_delta_c2", model.zero_set().values, fig2.poles,
+                              sym("RF_delta_c2"), w_ref)
+    return out
