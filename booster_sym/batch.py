@@ -9,9 +9,9 @@ vehicles with the same number of modes ``n`` from their *structured* data
     F(s) = r(s) (1 + c s) - s^2 sum_i num_i(s) sensed_i(s) / d_i(s),
     N(s) = F(s) prod_i d_i(s),                   deg N = 2n + 3 generically.
 
-Algorithm (compiled with numba once, cached on disk; ``prange`` over groups
-of :data:`LANES` vehicles, one vehicle per SIMD lane, so that the compiler
-vectorizes every loop over the lanes):
+Algorithm (compiled with numba once, cached on disk; ``prange`` over chunks
+of vehicles; in a chunk :data:`LANES` vehicles are iterated at once, one per
+SIMD lane, so that the compiler vectorizes every loop over the lanes):
 
 1. **Seeds from the physics**: two per mode at the roots of ``d_i`` (the
    bending poles; the zeros sit near them when the mode is weakly coupled),
@@ -33,16 +33,21 @@ vectorizes every loop over the lanes):
    evaluates ``F`` in partial fractions, ``F = T(s) - sum_i (l0_i + l1_i s) /
    d_i(s)`` with the cubic ``T`` (the quotients of ``s^2 num_i sensed_i`` by
    ``d_i``, summed, :func:`_fractions`): half the work of the direct sum form.
-   A root of a lane freezes once its correction is below :data:`STEP_TOL`
-   relative.
-3. **Polish**: Newton on ``N`` with the *direct* sum form (the product
-   ``s^2 num_i sensed_i`` divided by ``d_i`` term by term), at most
-   :data:`POLISH_STEPS` steps, stopping once a step is below
-   :data:`POLISH_TOL` relative; the accuracy is that of the direct form.
-4. **Conjugate symmetry**: the polynomial is real, so each complex root is
+   A root freezes once its correction is below :data:`STEP_TOL` relative; a
+   lane whose roots are all frozen hands its vehicle on and takes the next
+   one at the start of the next sweep, so that every vehicle is iterated
+   exactly as it would be alone (its row does not depend on the batch).
+3. **Checks and conjugate symmetry**: roots not closer than :data:`DUP_TOL`,
+   none beyond :data:`BIG`; the polynomial is real, so each complex root is
    paired with the root nearest its conjugate, the two averaged and made
-   exact conjugates; an unpaired root with ``|Im s| <= REAL_TOL |s|`` is real
-   and gets an imaginary part of exactly 0.
+   exact conjugates, and an unpaired root with ``|Im s| <= REAL_TOL |s|`` is
+   real and gets an imaginary part of exactly 0.
+4. **Polish**: Newton on ``N`` with the *direct* sum form (the product
+   ``s^2 num_i sensed_i`` divided by ``d_i`` mode by mode), at most
+   :data:`POLISH_STEPS` steps, stopping once a step is below
+   :data:`POLISH_TOL` relative, for the real roots and one root of each pair
+   (the other is set to its exact conjugate; a real root stays real, the
+   arithmetic being real there). The accuracy is that of the direct form.
 5. Residual and condition number per zero (below), then the row is sorted
    like :func:`booster_sym.roots.zeros` and multiplied by ``w``.
 
@@ -81,6 +86,9 @@ far from any zero), ``condition`` the relative condition number, so that
 ``|error| / |s| <~ condition * residual``. A zero exactly on a pole that it
 cancels (``num_i sensed_i = 0``, or two identical modes) is evaluated
 ``2**-50`` relative off it.
+
+The tolerances below are compile-time constants of the kernels (numba reads
+them when it compiles; editing them in this file invalidates the cache).
 """
 
 from __future__ import annotations
@@ -158,7 +166,8 @@ class BatchZeros:
         Int8, shape ``(N,)``: why the fast path was left (0 if it was not;
         :data:`STATUS_NAMES` maps the codes to words).
     iterations : numpy.ndarray
-        Int32, shape ``(N,)``: Aberth sweeps used by the fast path.
+        Int32, shape ``(N,)``: Aberth sweeps used by the fast path (0 for a
+        degree deficit, which skips it).
     conditions : numpy.ndarray
         Float, shape ``(N, 2n + 3)``: relative condition number of each zero
         under relative perturbations of the structured coefficients (module

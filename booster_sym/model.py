@@ -461,7 +461,7 @@ class BoosterModel:
             num, den = paths["rigid"]
             return lambda p: poly(num, p) / (poly(den, p) * np.asarray(p) ** 2)
         if name == "PF_n":
-            rigid, _ = self._numeric._raw(self._values)
+            rigid, _ = self._raw
             num = [float(rigid[f"nozzle_num{k}"]) for k in range(3)]
             den = [float(rigid[f"nozzle_den{k}"]) for k in range(3)]
             return lambda p: poly(num, p) / poly(den, p)
@@ -555,6 +555,11 @@ class BoosterModel:
     def _numeric(self):
         return numeric_model(self.n_modes, self.form)
 
+    @cached_property
+    def _raw(self) -> tuple[dict, dict]:
+        """The compiled Fig. 2 outputs (rigid, per mode), evaluated once."""
+        return self._numeric._raw(self._values)
+
     def fig2(self, warn: bool = True) -> Fig2Values | Fig2Arrays:
         """The Fig. 2 parameters.
 
@@ -579,7 +584,7 @@ class BoosterModel:
 
     @cached_property
     def _fig2_arrays(self) -> Fig2Arrays:
-        rigid, modes = self._numeric._raw(self._values)
+        rigid, modes = self._raw
         N = self.size
 
         def per_mode(a):
@@ -743,7 +748,7 @@ class BoosterModel:
         tuple of numpy.ndarray
         """
         self._simplified_only("structured_arrays()")
-        rigid, modes = self._numeric._raw(self._values)
+        rigid, modes = self._raw
         N, n = self.size, self.n_modes
         v = self._values
         SR = np.broadcast_to(np.asarray(v["SR_rd"], dtype=float), (N,))

@@ -285,3 +285,22 @@ def test_perturbing_one_vehicle_changes_only_its_row():
     # a row does not depend on the rest of the batch
     alone, _ = solve(vehicles[17:18])
     np.testing.assert_array_equal(alone.values[0], moved.values[17])
+
+
+def test_rows_do_not_depend_on_threads_or_batch_size():
+    import numba
+
+    vehicles = tweaked_vehicles(np.random.default_rng(61), 3, 300)
+    arrays = structured_arrays(vehicles)
+    base = batched_zeros(*arrays)
+    threads = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = batched_zeros(*arrays)
+    finally:
+        numba.set_num_threads(threads)
+    np.testing.assert_array_equal(one.values, base.values)
+    np.testing.assert_array_equal(one.iterations, base.iterations)
+    part = batched_zeros(*(a[101:140] for a in arrays))
+    np.testing.assert_array_equal(part.values, base.values[101:140])
+    np.testing.assert_array_equal(part.residuals, base.residuals[101:140])
