@@ -153,6 +153,47 @@ def run(n3: int = 100_000, n20: int = 20_000, repeats: int = 3, seed: int = 7,
     return rows
 
 
+def api_rate(n: int = 3, N: int = 100_000, repeats: int = 3, seed: int = 7,
+             distinct: int = 5_000) -> dict:
+    """Vehicles/s of the public batch API: ``from_arrays``, ``zeros()`` and ``poles()``.
+
+    Everything a user's call costs is timed: building the model from the
+    glossary arrays, the compiled Fig. 2 evaluation, the structured arrays,
+    the zeros and the poles.
+
+    Parameters
+    ----------
+    n, N : int
+        Modes and batch size.
+    repeats : int
+        Best of this many runs.
+    seed, distinct : int
+        Random vehicles (``distinct`` drawn, tiled up to ``N``).
+
+    Returns
+    -------
+    dict
+        ``seconds``, ``per_second``, ``peak_mib`` (tracemalloc peak of one
+        call) and ``maxrss_mib`` (the process's peak resident size after it).
+    """
+    from booster_sym.model import BoosterModel
+
+    rng = np.random.default_rng(seed)
+    vs = [random_values(rng, n) for _ in range(min(distinct, N))]
+    idx = np.arange(N) % len(vs)
+    arrays = {k: np.array([v[k] for v in vs])[idx] for k in vs[0]}
+
+    def call():
+        m = BoosterModel.from_arrays(arrays, n)
+        return m.zeros(), m.poles()
+
+    BoosterModel.from_arrays({k: a[:8] for k, a in arrays.items()}, n).zeros()
+    t, _ = _timed(call, repeats)
+    peak = _peak(call)
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    return {"seconds": t, "per_second": N / t, "peak_mib": peak, "maxrss_mib": rss}
+
+
 def accuracy(per_n: int = 300, n20: int = 5, seed: int = 11) -> dict:
     """Worst errors of the batch against ``roots.zeros`` and the reference.
 
@@ -225,9 +266,20 @@ def target_rows(quick: bool = False) -> list[dict]:
     rows = run(n3=n3, n20=n20, repeats=2 if quick else 3,
                distinct=2_000 if quick else 5_000)
     b3, e3, b20, e20 = rows
+    api = api_rate(3, n3, repeats=2 if quick else 3)
     acc = accuracy(per_n=40 if quick else 300, n20=1 if quick else 3)
     eig = "stacked numpy.linalg.eigvals on the companion matrices, same vehicles"
     return [
+        {"target": f"BoosterModel.from_arrays(...).zeros() + .poles(), n = 3, "
+                   f"N = {n3}: the whole public call (vehicles/s)",
+         "goal": ">= 300,000 and >= 4x eigvals", "measured": api["per_second"],
+         "baseline": e3["per_second"], "baseline_what": eig,
+         "met": api["per_second"] >= 3e5 and api["per_second"] >= 4 * e3["per_second"]},
+        {"target": f"the same call: peak memory (MiB, tracemalloc; process peak RSS "
+                   f"{api['maxrss_mib']:.0f} MiB)",
+         "goal": "< 1024", "measured": api["peak_mib"], "baseline": e3["peak_mib"],
+         "baseline_what": "eigvals call (tracemalloc)",
+         "met": api["peak_mib"] < 1024 and api["maxrss_mib"] < 1024},
         {"target": f"batched zeros, n = 3, N = {n3} (vehicles/s)",
          "goal": ">= 300,000", "measured": b3["per_second"],
          "baseline": e3["per_second"], "baseline_what": eig,

@@ -63,7 +63,10 @@ def main(argv=None) -> int:
         print(f"n={n}: {r}", file=sys.stderr)
     lines = ["# Derivation benchmark", "",
              f"python {platform.python_version()}, {platform.machine()}; "
-             "each row a fresh interpreter; wall times in seconds.", "",
+             "each row a fresh interpreter; wall times in seconds, with "
+             "tracemalloc on throughout (for the peak column), which slows sympy "
+             "about twofold: the cold-cache cost as a user meets it is in "
+             "targets.md.", "",
              "| n modes | A-1 -> A-2 | Fig. 2 exact + approx (n modes) | "
              "compiled generic mode, both forms (any n) | compiled full A-1 | "
              "peak MiB |", "|---|---|---|---|---|---|"]

@@ -15,14 +15,11 @@ from dataclasses import dataclass, field
 from functools import cache
 
 from booster_sym import cache as _cache
+from booster_sym.levels import ALL_ASSUMPTIONS, FORMS, check_assumptions
 
 __all__ = ["CompiledFig2", "CompiledFull", "fig2", "full", "ALL_ASSUMPTIONS",
-           "FORMS"]
+           "FORMS", "check_assumptions"]
 
-ALL_ASSUMPTIONS = ("aero", "nozzle-coupling", "thrust-coupling")
-"""Names of the three assumptions (sorted), as in :mod:`booster_sym.assumptions`."""
-
-FORMS = ("exact", "approx")
 
 
 def _load(key: str, build: Callable[[], str]) -> dict:
@@ -158,7 +155,7 @@ def full(n: int, input: str = "delta", assumptions: Iterable[str] = (),
     CompiledFull
         The loaded matrices; the same object for the same arguments.
     """
-    names = tuple(sorted(assumptions))
+    names = check_assumptions(assumptions)
 
     def build() -> str:
         from booster_sym.derivation import full_source

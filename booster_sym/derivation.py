@@ -31,9 +31,10 @@ from functools import cached_property
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from booster_sym.assumptions import ASSUMPTIONS, apply_assumptions, assumption
+from booster_sym.assumptions import apply_assumptions, assumption
 from booster_sym.eliminate import eliminate, equation_summary_A2
 from booster_sym.equations import EquationSummary, booster_symbols, equation_summary_A1
+from booster_sym.levels import ALL_ASSUMPTIONS, INPUTS, OUTPUTS, check_assumptions
 from booster_sym.relating import (
     RelatingFunctions,
     polynomial_coefficients,
@@ -44,8 +45,6 @@ from booster_sym.symbols import mode, modes, p
 __all__ = ["Derivation", "fig2_source", "full_source", "ALL_ASSUMPTIONS",
            "RIGID_OUTPUTS", "MODE_OUTPUTS", "MODE_ARGUMENTS", "INPUTS", "OUTPUTS"]
 
-ALL_ASSUMPTIONS: tuple[str, ...] = tuple(sorted(a.name for a in ASSUMPTIONS))
-"""The names of the paper's three simplifying assumptions."""
 
 RIGID_OUTPUTS = ("S_theta", "omega_z0_sq", "I_E", "rigid_num0", "rigid_num1",
                  "rigid_num2", "rigid_den0", "nozzle_den0", "nozzle_den1",
@@ -63,8 +62,6 @@ the mode and ``q_i/delta`` as numerator and denominator coefficients."""
 MODE_ARGUMENTS = ("omega", "zeta", "phi_g", "lambda_g", "lambda_rg", "lambda_ig")
 """Glossary base names of one mode's constants (vehicle-file keys)."""
 
-INPUTS = ("delta", "delta_a")
-OUTPUTS = ("delta_c2", "theta_dot_rg", "theta_dot_ig")
 
 
 class Derivation:
@@ -95,11 +92,7 @@ class Derivation:
             raise ValueError(f"number of modes must be >= 0, got {n}")
         if form not in ("exact", "approx"):
             raise ValueError(f"form must be 'exact' or 'approx', got {form!r}")
-        names = tuple(sorted(set(assumptions)))
-        for a in names:
-            if a not in ALL_ASSUMPTIONS:
-                raise ValueError(f"unknown assumption {a!r}; choose from "
-                                 f"{list(ALL_ASSUMPTIONS)}")
+        names = check_assumptions(assumptions)
         self.n = n
         self.assumptions = names
         self.form = form

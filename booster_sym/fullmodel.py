@@ -28,7 +28,8 @@ from functools import cache
 
 import numpy as np
 
-from booster_sym.compiled import ALL_ASSUMPTIONS, CompiledFull, full
+from booster_sym.compiled import CompiledFull, full
+from booster_sym.levels import INPUTS, OUTPUTS, check_assumptions
 from booster_sym.roots import (
     Zeros,
     count_modes,
@@ -38,9 +39,6 @@ from booster_sym.roots import (
 
 __all__ = ["FullModel", "full_model", "full_zeros_poles", "INPUTS", "OUTPUTS"]
 
-INPUTS = ("delta", "delta_a")
-OUTPUTS = ("delta_c2", "theta_dot_rg", "theta_dot_ig")
-"""``delta_c2`` is the loop signal ``delta_c''``; the others are the gyro outputs."""
 
 
 @dataclass(frozen=True)
@@ -201,11 +199,7 @@ def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
         raise ValueError(f"input must be one of {INPUTS}, got {input!r}")
     if output not in OUTPUTS:
         raise ValueError(f"output must be one of {OUTPUTS}, got {output!r}")
-    names = tuple(sorted(assumptions))
-    for a in names:
-        if a not in ALL_ASSUMPTIONS:
-            raise ValueError(f"unknown assumption {a!r}; choose from "
-                             f"{list(ALL_ASSUMPTIONS)}")
+    names = check_assumptions(assumptions)
     c = full(n, input, names, output)
     return FullModel(n, input, output, names, c.states, c.rows, c.arguments, c)
 

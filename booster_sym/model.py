@@ -35,21 +35,22 @@ from typing import Any
 
 import numpy as np
 
-from booster_sym.numeric import MODELS, Fig2Values, numeric_model
+from booster_sym.levels import (
+    ALL_ASSUMPTIONS,
+    INPUTS,
+    LEVELS,
+    MODELS,
+    OUTPUTS,
+    check_assumptions,
+)
+from booster_sym.numeric import Fig2Values, numeric_model
 from booster_sym.vehicle import mode_key
 
 __all__ = ["BoosterModel", "Fig2Arrays", "LEVELS", "INPUTS", "OUTPUTS",
            "BOOSTER_KEYS", "AERO_KEYS", "MODE_KEYS", "ASSUMPTIONS", "mode_key",
            "count_modes", "quadratic_roots_array"]
 
-LEVELS = ("simplified", "approximate", "full")
-"""The model levels, in order of fidelity (the one word for them everywhere)."""
 
-INPUTS = ("delta", "delta_a")
-"""Inputs: the nozzle angle, or the actuator output (with the nozzle equation)."""
-
-OUTPUTS = ("delta_c2", "theta_dot_rg", "theta_dot_ig")
-"""Outputs of the full level: the loop signal ``delta_c''`` or a gyro output."""
 
 BOOSTER_KEYS = ("T", "m", "I", "l_g", "m_n", "l_n", "I_n", "omega_n", "zeta_n",
                 "SR_rd")
@@ -61,8 +62,7 @@ AERO_KEYS = ("CNa_qS", "CD_qS", "l_p", "V", "a_x", "g_cos_beta")
 MODE_KEYS = ("omega", "zeta", "phi_g", "lambda_g", "lambda_rg", "lambda_ig")
 """Constants of one mode (glossary base names)."""
 
-ASSUMPTIONS = ("aero", "nozzle-coupling", "thrust-coupling")
-"""The paper's three simplifying assumptions, by name."""
+ASSUMPTIONS = ALL_ASSUMPTIONS
 
 
 def count_modes(values: Mapping[str, Any]) -> int:
@@ -199,14 +199,10 @@ class BoosterModel:
             raise ValueError(f"input must be one of {INPUTS}, got {input!r}")
         if input != "delta" and level != "full":
             raise ValueError("input 'delta_a' needs the full model level")
-        names = tuple(sorted(set(assumptions)))
+        names = check_assumptions(assumptions)
         if names and level != "full":
             raise ValueError("assumptions are chosen for the full level; the "
                              "simplified levels have all three")
-        for a in names:
-            if a not in ASSUMPTIONS:
-                raise ValueError(f"unknown assumption {a!r}; choose from "
-                                 f"{list(ASSUMPTIONS)}")
         self.input = input
         self.assumptions = names
 

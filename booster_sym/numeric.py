@@ -18,6 +18,7 @@ from functools import cache
 import numpy as np
 
 from booster_sym.compiled import CompiledFig2, fig2
+from booster_sym.levels import MODELS
 from booster_sym.vehicle import mode_key
 
 __all__ = [
@@ -30,8 +31,6 @@ __all__ = [
     "MODELS",
 ]
 
-MODELS = {"simplified": "exact", "approximate": "approx"}
-"""Model names of the command line and the relating-function form they use."""
 
 
 class ModelWarning(UserWarning):

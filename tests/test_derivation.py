@@ -105,3 +105,15 @@ def test_full_model_compiled_once_per_key():
     a = full(1, "delta", (), "delta_c2")
     assert full(1, "delta", (), "delta_c2") is a
     assert a.size == len(a.rows) + 1 and "theta" in a.states
+
+
+def test_the_numeric_side_knows_the_same_assumptions():
+    """levels.ALL_ASSUMPTIONS: a sympy-free copy of the assumption names."""
+    from booster_sym.assumptions import ASSUMPTIONS
+    from booster_sym.levels import ALL_ASSUMPTIONS as numeric_names
+    from booster_sym.levels import check_assumptions
+
+    assert numeric_names == tuple(sorted(a.name for a in ASSUMPTIONS))
+    assert check_assumptions(["aero", "aero"]) == ("aero",)
+    with pytest.raises(ValueError, match="unknown assumption 'x'"):
+        check_assumptions(["x"])

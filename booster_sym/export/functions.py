@@ -25,13 +25,11 @@ from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
 from booster_sym.export.zpk import ZPK, conjugate_closed, evaluation_point
-from booster_sym.numeric import MODELS, quadratic_roots
+from booster_sym.levels import FORMS, MODELS
+from booster_sym.numeric import quadratic_roots
 
 __all__ = ["relating_models", "as_model", "signals", "check_form", "FORMS",
            "FUNCTION_SIGNALS"]
-
-FORMS: tuple[str, ...] = ("exact", "approx")
-"""The Fig. 2 forms (``BoosterModel.form`` of the two simplified levels)."""
 
 _LEVEL_OF_FORM = {form: level for level, form in MODELS.items()}
 
