@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import stat
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -16,11 +17,43 @@ def _umask() -> int:
     return mask
 
 
+def _mode_of(target: Path) -> int:
+    """The permissions ``open(target, "w")`` would leave the file with.
+
+    An existing regular file keeps its permissions; a new one gets
+    ``0o666`` less the umask.
+    """
+    try:
+        st = os.stat(target)
+    except OSError:
+        return 0o666 & ~_umask()
+    if stat.S_ISREG(st.st_mode):
+        return stat.S_IMODE(st.st_mode)
+    return 0o666 & ~_umask()
+
+
+def _naming(err: OSError, target: str, tmp: str | None) -> OSError:
+    """``err`` with the user's path ``target`` in place of the temporary name.
+
+    An error creating the temporary file, or about it, or about ``target``
+    itself is renamed; an error naming some other file (one the writer
+    read), or one without an error number (raised by the writer with just a
+    message), is returned as it is.
+    """
+    ours = (tmp is None or err.filename is None
+            or os.fspath(err.filename) in (tmp, target, os.path.abspath(target)))
+    if not ours or err.errno is None:  # not about us, or not an OS error code
+        return err
+    # a new error of the same class (OSError maps errno to it), one file name
+    return OSError(err.errno, err.strerror, target).with_traceback(err.__traceback__)
+
+
 def atomic_write(path: str | os.PathLike, write: Callable[[str], object]) -> Path:
     """Call ``write(tmp_name)`` on a temporary file beside ``path``, then rename.
 
-    The file gets the permissions a plain ``open(path, "w")`` would give. On
-    any error the temporary file is removed and ``path`` is untouched.
+    The file gets the permissions a plain ``open(path, "w")`` would give (a
+    new file ``0o666`` less the umask, a replaced file its old permissions).
+    On any error the temporary file is removed and ``path`` is untouched.
 
     Parameters
     ----------
@@ -34,17 +67,29 @@ def atomic_write(path: str | os.PathLike, write: Callable[[str], object]) -> Pat
     -------
     pathlib.Path
         ``path``, once it holds the new content.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be written (its directory missing, not a
+        directory, read-only, the disk full ...): the error of the failed
+        step, with ``filename`` the user's ``path`` (never the temporary
+        name), so that ``f"{err.filename}: {err.strerror}"`` is the message.
     """
     target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.",
-                               suffix=target.suffix or ".tmp")
-    os.close(fd)
+    shown = os.fspath(path)
+    tmp: str | None = None
     try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.",
+                                   suffix=target.suffix or ".tmp")
+        os.close(fd)
         write(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())
+        os.chmod(tmp, _mode_of(target))
         os.replace(tmp, target)
+    except OSError as err:
+        raise _naming(err, shown, tmp) from None
     finally:
-        if os.path.exists(tmp):
+        if tmp is not None and os.path.lexists(tmp):
             os.unlink(tmp)
     return target
 
@@ -63,5 +108,10 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
     -------
     pathlib.Path
         ``path``, once it holds ``text``.
+
+    Raises
+    ------
+    OSError
+        As :func:`atomic_write`, naming ``path``.
     """
     return atomic_write(path, lambda tmp: Path(tmp).write_text(text, "utf-8"))

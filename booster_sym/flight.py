@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import os
 import sys
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass
@@ -392,7 +393,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns
     -------
     int
-        Exit code: 0, or 2 for a bad ``--step``.
+        Exit code: 0, or 2 for a bad ``--step`` or an ``--out`` that cannot
+        be written (one line on stderr naming the path and the cause; checked
+        before the sweep as far as possible).
     """
     ap = argparse.ArgumentParser(prog="python -m booster_sym.flight",
                                  description=__doc__.splitlines()[0])
@@ -401,13 +404,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--step", type=float, default=1.0,
                     help="time step in s (default 1)")
     args = ap.parse_args(argv)
+    prog = "python -m booster_sym.flight"
     if not 0 < args.step <= 150:
-        print("python -m booster_sym.flight: error: --step must be in (0, 150]",
+        print(f"{prog}: error: --step must be in (0, 150]", file=sys.stderr)
+        return 2
+    try:
+        args.out.mkdir(parents=True, exist_ok=True)
+        if not os.access(args.out, os.W_OK | os.X_OK):
+            raise PermissionError(13, "Permission denied", os.fspath(args.out))
+        times = list(np.arange(0.0, 150.0 + 1e-9, args.step))
+        rows = sweep(times, progress=True)
+        written = write_outputs(rows, args.out)
+    except OSError as err:
+        where = err.filename if err.filename is not None else args.out
+        print(f"{prog}: error: {os.fspath(where)}: {err.strerror or err}",
               file=sys.stderr)
         return 2
-    times = list(np.arange(0.0, 150.0 + 1e-9, args.step))
-    rows = sweep(times, progress=True)
-    for p in write_outputs(rows, args.out):
+    for p in written:
         print(p)
     return 0
 

@@ -19,7 +19,83 @@ from booster_sym._io import atomic_write
 from booster_sym.locus import LocusStep
 
 __all__ = ["plot_locus_step", "write_locus_plots", "require_matplotlib",
-           "write_bode_levels"]
+           "write_bode_levels", "PLOT_FORMATS", "plot_format"]
+
+PLOT_FORMATS: tuple[str, ...] = ("png", "pdf", "svg")
+"""File formats of the figures, named by the file suffix."""
+
+_NO_DATES = {"pdf": {"CreationDate": None}, "svg": {"Date": None}}
+"""savefig metadata per format: no time stamp, so equal figures are equal files."""
+
+
+def plot_format(path: str | os.PathLike) -> str:
+    """The figure format of ``path``, from its suffix (``.png``, ``.pdf``, ``.svg``).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write.
+
+    Returns
+    -------
+    str
+        ``"png"``, ``"pdf"`` or ``"svg"`` (the suffix in lower case).
+
+    Raises
+    ------
+    ValueError
+        One line naming ``path`` if its suffix is none of these.
+    """
+    suffix = Path(path).suffix
+    fmt = suffix[1:].lower()
+    if fmt not in PLOT_FORMATS:
+        what = f"unknown plot format {suffix!r}" if suffix else "no file suffix"
+        raise ValueError(f"{os.fspath(path)}: {what}; use "
+                         + ", ".join("." + f for f in PLOT_FORMATS))
+    return fmt
+
+
+def _save(fig, path: str | os.PathLike, dpi: int) -> Path:
+    """Write ``fig`` to ``path`` atomically, in the format of its suffix.
+
+    No time stamp, and for SVG fixed element ids: the same figure gives the
+    same file.
+    """
+    import matplotlib
+
+    fmt = plot_format(path)
+
+    def write(tmp: str) -> None:
+        with matplotlib.rc_context({"svg.hashsalt": "booster-sym"}):
+            fig.savefig(tmp, dpi=dpi, format=fmt, metadata=_NO_DATES.get(fmt))
+
+    return atomic_write(path, write)
+
+
+def _plot_text(text: str) -> str:
+    """``text`` as a figure can show it.
+
+    Control characters are made visible (:func:`booster_sym.latex.printable`)
+    and a character the figure font has no glyph for is written ``[U+XXXX]``,
+    so a title neither shows empty boxes nor makes matplotlib warn (with the
+    raw character in the message).
+    """
+    from matplotlib import font_manager, rcParams
+    from matplotlib.ft2font import FT2Font
+
+    from booster_sym.latex import printable
+
+    text = printable(text)
+    if text.isascii():
+        return text
+    try:
+        font = font_manager.findfont(font_manager.FontProperties(
+            family=rcParams["font.family"]))
+        have = set(FT2Font(font).get_charmap())
+    except Exception:  # pragma: no cover - no usable font: keep the text
+        return text
+    return "".join(c if c.isascii() or ord(c) in have else f"[U+{ord(c):04X}]"
+                   for c in text)
 
 
 def require_matplotlib():
@@ -113,7 +189,7 @@ def plot_locus_step(step: LocusStep, ax=None, title: str | None = None):
     ax.set_xlabel("real part (1/s), symmetric-log scale")
     ax.set_ylabel("imaginary part (rad/s)")
     crit = f"{step.criterion}° criterion (K = {step.K:.4g})"
-    ax.set_title(title or f"Mode {step.mode} added to "
+    ax.set_title(_plot_text(title) if title else f"Mode {step.mode} added to "
                  f"{list(step.included) or 'rigid body'}: {crit}", fontsize=10)
     handles, labels = ax.get_legend_handles_labels()
     seen: dict[str, object] = {}
@@ -125,10 +201,11 @@ def plot_locus_step(step: LocusStep, ax=None, title: str | None = None):
 
 
 def write_locus_plots(steps: Sequence[LocusStep], out_dir: str | os.PathLike,
-                      stem: str = "locus_step") -> list[Path]:
-    """Write one PNG per step (``locus_step_1.png`` ...) into ``out_dir``.
+                      stem: str = "locus_step", fmt: str = "png") -> list[Path]:
+    """Write one figure per step (``locus_step_1.png`` ...) into ``out_dir``.
 
-    Files are written to a temporary name and renamed, so a failure leaves no
+    Files are written to a temporary name and renamed
+    (:func:`booster_sym._io.atomic_write`), so a failure leaves no
     half-written file.
 
     Parameters
@@ -139,24 +216,33 @@ def write_locus_plots(steps: Sequence[LocusStep], out_dir: str | os.PathLike,
         Directory of the PNG files (created if missing).
     stem : str
         File name stem.
+    fmt : {"png", "pdf", "svg"}
+        File format, and suffix of the file names.
 
     Returns
     -------
     list of Path
-        The files written, ``<stem>_1.png`` ... one per step.
+        The files written, ``<stem>_1.<fmt>`` ... one per step.
+
+    Raises
+    ------
+    ValueError
+        For a format other than :data:`PLOT_FORMATS`.
+    OSError
+        If ``out_dir`` cannot be made or written (naming it or the file).
     """
-    plt = require_matplotlib()
     out = Path(out_dir)
+    plot_format(out / f"{stem}_1.{fmt}")
+    plt = require_matplotlib()
     out.mkdir(parents=True, exist_ok=True)
     written = []
     for k, step in enumerate(steps, start=1):
         fig, ax = plt.subplots(figsize=(6.0, 7.0))
         plot_locus_step(step, ax)
         fig.tight_layout()
-        target = out / f"{stem}_{k}.png"
+        target = out / f"{stem}_{k}.{fmt}"
         try:
-            atomic_write(target,
-                         lambda tmp, f=fig: f.savefig(tmp, dpi=110, format="png"))
+            _save(fig, target, dpi=110)
         finally:
             plt.close(fig)
         written.append(target)
@@ -193,7 +279,8 @@ def write_bode_levels(source, path: str | os.PathLike,
         The vehicle (a model of any level stands for its vehicle). A values
         dict is still accepted for one release, with a DeprecationWarning.
     path : str or os.PathLike
-        The PNG to write (atomically).
+        The file to write (atomically), in the format of its suffix:
+        ``.png``, ``.pdf`` or ``.svg``.
     levels : sequence of BoosterModel or str
         The curves: models of the vehicle (legend: ``model.label``), or level
         names (``"full"``, ``"simplified"``, ``"approximate"``, or an
@@ -206,7 +293,16 @@ def write_bode_levels(source, path: str | os.PathLike,
     -------
     Path
         ``path``.
+
+    Raises
+    ------
+    ValueError
+        If the suffix of ``path`` is not one of :data:`PLOT_FORMATS` (checked
+        before anything is computed).
+    OSError
+        If ``path`` cannot be written (naming ``path``).
     """
+    plot_format(path)
     plt = require_matplotlib()
     base, models = _bode_models(source, levels)
     w = base.frequency_grid(points=600, dense=120, width=0.03, lo=0.1,
@@ -225,13 +321,13 @@ def write_bode_levels(source, path: str | os.PathLike,
         for x in base.mode_array("omega"):
             ax.axvline(x, color="0.8", lw=0.6)
     am.legend(fontsize=8)
-    am.set_title(title or "Model levels: (RF)_b[delta; delta_c''] on p = j omega",
-                 fontsize=10)
+    am.set_title(_plot_text(title) if title else
+                 "Model levels: (RF)_b[delta; delta_c''] on p = j omega", fontsize=10)
     fig.tight_layout()
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
     try:
-        atomic_write(target, lambda tmp: fig.savefig(tmp, dpi=100, format="png"))
+        _save(fig, target, dpi=100)
     finally:
         plt.close(fig)
     return target

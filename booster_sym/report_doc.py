@@ -1,4 +1,4 @@
-"""``booster-sym report``: the whole analysis of a vehicle, as HTML and PDF.
+r"""``booster-sym report``: the whole analysis of a vehicle, as HTML and PDF.
 
 Sections (each a function returning a list of blocks, so later analyses slot
 in): parameters, Fig. 2 values, poles and zeros, the successive root-locus
@@ -7,11 +7,17 @@ A-1 with a Bode plot, and the recorded errata the numbers rely on. The blocks
 (``("h2", text)``, ``("p", text)``, ``("table", head, rows)``,
 ``("figure", png_bytes)``) are rendered to one standalone HTML page (plots
 embedded as base64 PNG) and, where a TeX engine exists, to a PDF.
+
+Text from the vehicle file (its name, source and path) reaches neither page
+raw: control characters are shown as escapes (``\x07``) in both, and the PDF
+spells characters its TeX engine cannot set in ASCII
+(:func:`booster_sym.latex.text_plan`) while the HTML keeps them as written.
 """
 
 from __future__ import annotations
 
 import base64
+import contextlib
 import html
 import io
 import math
@@ -340,16 +346,23 @@ def blocks(vehicle: Any, tmpdir: Path) -> list[Block]:
     return [b for section in SECTIONS for b in section(model, ctx)]
 
 
+def _h(text: str) -> str:
+    """HTML of plain text: control characters shown as escapes, then quoted."""
+    from booster_sym.latex import printable
+
+    return html.escape(printable(text))
+
+
 def _html_block(b: Block) -> str:
     kind = b[0]
     if kind == "h2":
-        return f"<h2>{html.escape(b[1])}</h2>"
+        return f"<h2>{_h(b[1])}</h2>"
     if kind in ("p", "small", "warn"):
         cls = {"p": "", "small": " class='src'", "warn": " class='warn'"}[kind]
-        return f"<p{cls}>{html.escape(b[1])}</p>"
+        return f"<p{cls}>{_h(b[1])}</p>"
     if kind == "table":
-        th = "".join(f"<th>{html.escape(h)}</th>" for h in b[1])
-        body = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r)
+        th = "".join(f"<th>{_h(h)}</th>" for h in b[1])
+        body = "".join("<tr>" + "".join(f"<td>{_h(c)}</td>" for c in r)
                        + "</tr>" for r in b[2])
         return f"<table><thead><tr>{th}</tr></thead><tbody>{body}</tbody></table>"
     if kind == "figure":
@@ -388,12 +401,35 @@ def report_html(vehicle: Any, tmpdir: Path, content: list[Block] | None = None
     title, sub = _header(vehicle)
     body = "".join(_html_block(b) for b in content)
     return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>"
-            f"{html.escape(title)}</title><style>{_CSS}</style></head><body>"
-            f"<h1>{html.escape(title)}</h1><p>{html.escape(sub)}</p>{body}"
+            f"{_h(title)}</title><style>{_CSS}</style></head><body>"
+            f"<h1>{_h(title)}</h1><p>{_h(sub)}</p>{body}"
             "</body></html>\n")
 
 
-def report_latex(vehicle: Any, content: list[Block], figdir: Path) -> str:
+def _texts(vehicle: Any, content: list[Block]) -> list[str]:
+    """Every piece of plain text of the report (for the TeX text plan)."""
+    out = list(_header(vehicle))
+    for b in content:
+        if b[0] == "table":
+            out += b[1]
+            out += [c for r in b[2] for c in r]
+        elif b[0] != "figure":
+            out.append(b[1])
+    return out
+
+
+def _lossy_note(plan: Any) -> str:
+    """The PDF's note that some characters are spelled in ASCII."""
+    codes = sorted(plan.lossy)
+    shown = ", ".join(f"U+{ord(c):04X}" for c in codes[:8])
+    more = ", ..." if len(codes) > 8 else ""
+    note = (f"This text has characters the TeX engine cannot set ({shown}{more}): "
+            "they are spelled in ASCII here; report.html shows them as written.")
+    return r"{\small\emph{" + plan.escape(note) + r"}}\par\medskip"
+
+
+def report_latex(vehicle: Any, content: list[Block], figdir: Path,
+                 plan: Any = None) -> str:
     """The same report as a LaTeX document; figures are written to ``figdir``.
 
     Parameters
@@ -405,19 +441,33 @@ def report_latex(vehicle: Any, content: list[Block], figdir: Path) -> str:
     figdir : Path
         Existing directory where each figure block is written as
         ``figure_<k>.png``, next to the ``.tex`` file that includes it.
+    plan : booster_sym.latex.TextPlan, optional
+        How plain text is typeset (default: ASCII for pdflatex, every
+        character :func:`booster_sym.latex.escape_text` cannot set exactly
+        spelled in ASCII); :func:`booster_sym.latex.text_plan` makes one.
+        Where characters are spelled in ASCII, a note under the title says
+        so.
 
     Returns
     -------
     str
-        The LaTeX source of a standalone ``article``.
+        The LaTeX source of a standalone ``article``, with no control
+        character.
     """
-    from booster_sym.latex import escape_text
+    from booster_sym.latex import TextPlan, lossy_chars
 
+    if plan is None:
+        plan = TextPlan(lossy=frozenset().union(
+            *map(lossy_chars, _texts(vehicle, content))))
+    escape_text = plan.escape
     title, sub = _header(vehicle)
-    out = [r"\documentclass[10pt]{article}", r"\usepackage[margin=2cm]{geometry}",
+    out = [r"\documentclass[10pt]{article}", *plan.preamble,
+           r"\usepackage[margin=2cm]{geometry}",
            r"\usepackage{graphicx,longtable}", r"\setlength{\parindent}{0pt}",
            r"\begin{document}", rf"\section*{{{escape_text(title)}}}",
            rf"{{\small {escape_text(sub)}}}\par\medskip"]
+    if plan.lossy:
+        out.append(_lossy_note(plan))
     nfig = 0
     for b in content:
         kind = b[0]
@@ -451,7 +501,10 @@ def write_report(vehicle: Any, out_dir: str | Path, pdf: bool = True
     """Write ``report.html`` (and, where a TeX engine exists, ``report.pdf``).
 
     The PDF is built in a temporary folder and copied into ``out_dir``
-    atomically.
+    atomically. The engine and the spelling of non-ASCII text follow
+    :func:`booster_sym.latex.text_plan`. If TeX fails, its log is kept as
+    ``out_dir / "report.log"`` (a stale one is removed after a successful
+    run).
 
     Parameters
     ----------
@@ -468,11 +521,19 @@ def write_report(vehicle: Any, out_dir: str | Path, pdf: bool = True
         ``out_dir / "report.html"``.
     pdf_path : Path or None
         None without TeX or with ``pdf=False``.
+
+    Raises
+    ------
+    booster_sym.latex.TexError
+        If TeX fails (a :class:`RuntimeError`): one line with TeX's first
+        error and its ``l.NN`` context, naming ``out_dir / "report.log"``.
+    OSError
+        If ``out_dir`` or a file in it cannot be written (naming that path).
     """
     import shutil
     import tempfile
 
-    from booster_sym.latex import compile_pdf
+    from booster_sym.latex import TexError, compile_pdf, text_plan
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -485,10 +546,22 @@ def write_report(vehicle: Any, out_dir: str | Path, pdf: bool = True
         if pdf:
             build = tmpdir / "pdf"
             build.mkdir()
-            (build / "report.tex").write_text(report_latex(vehicle, content, build),
-                                              "utf-8")
-            made = compile_pdf(build / "report.tex")
+            plan = text_plan(_texts(vehicle, content))
+            (build / "report.tex").write_text(
+                report_latex(vehicle, content, build, plan), "utf-8")
+            log = out / "report.log"
+            try:
+                made = compile_pdf(build / "report.tex", engines=plan.engines)
+            except TexError as err:
+                src, kept = err.log, None
+                if src is not None and src.exists():
+                    with contextlib.suppress(OSError):  # the TeX error matters more
+                        kept = atomic_write(log, lambda t: shutil.copyfile(src, t))
+                raise err.moved(kept) from None
             if made is not None:
                 pdf_path = atomic_write(out / "report.pdf",
                                         lambda t: shutil.copyfile(made, t))
+                if log.is_file():  # the log of an earlier failed run
+                    with contextlib.suppress(OSError):
+                        log.unlink()
     return html_path, pdf_path

@@ -74,8 +74,40 @@ def test_command_writes_csv_plot_and_note(tmp_path, capsys):
     with open(tmp_path / "flight_sweep.csv") as fh:
         assert [float(r["t"]) for r in csv.DictReader(fh)] == [0.0, 75.0, 150.0]
     assert not [n for n in names if n.startswith(".")]  # no temporary left
+    import os
+    import stat
+
+    mask = os.umask(0)
+    os.umask(mask)
+    for p in tmp_path.iterdir():  # what a plain open() gives, as every output
+        assert stat.S_IMODE(p.stat().st_mode) == 0o666 & ~mask, p.name
 
 
 def test_bad_step_exit_2(tmp_path, capsys):
     assert main(["--out", str(tmp_path), "--step", "0"]) == 2
     assert "--step" in capsys.readouterr().err
+
+
+def test_unwritable_out_is_one_line_before_the_sweep(tmp_path, capsys, monkeypatch):
+    import booster_sym.flight as flight
+
+    def no_sweep(*args, **kw):
+        raise AssertionError("swept before checking --out")
+
+    monkeypatch.setattr(flight, "sweep", no_sweep)
+    (tmp_path / "afile").write_text("x")
+    bad = tmp_path / "afile" / "out"
+    assert main(["--out", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"python -m booster_sym.flight: error: {bad}: Not a directory\n"
+
+
+def test_a_failed_write_names_the_file(tmp_path, capsys, monkeypatch):
+    import booster_sym.flight as flight
+
+    monkeypatch.setattr(flight, "sweep", lambda times, progress=False: sweep([0]))
+    (tmp_path / "flight_sweep.csv").mkdir()  # a directory where the CSV goes
+    assert main(["--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert err == ("python -m booster_sym.flight: error: "
+                   f"{tmp_path / 'flight_sweep.csv'}: Is a directory\n")

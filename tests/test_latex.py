@@ -6,6 +6,7 @@ import importlib.util
 import random
 import re
 import shutil
+import unicodedata
 from functools import cache
 
 import pytest
@@ -290,6 +291,126 @@ def test_escape_text():
         r"\textasciitilde{} \$ \textless{}\textgreater{}")
 
 
+# the same text, escaped for the PDF of a vehicle with any name
+_NAMES = ["Фобос", "🚀 rocket", "a\x07b"]
+
+
+def _controls(text: str) -> list[str]:
+    return [c for c in text if c != "\n" and (ord(c) < 32 or 127 <= ord(c) < 160
+                                             or c in "\u202e\u2066")]
+
+
+def test_escape_text_of_names_is_ascii_without_control_characters():
+    assert L.escape_text("Фобос") == "Fobos"
+    assert L.escape_text("🚀 rocket") == "[U+1F680] rocket"
+    assert L.escape_text("a\x07b") == r"a\textbackslash{}x07b"
+    assert L.escape_text("line\none\ttab") == "line one tab"
+    assert L.escape_text("Élan Straße, Łódź") == (
+        r"\'{E}lan Stra\ss{}e, \L{}\'{o}d\'{z}")
+    assert L.escape_text("e\u0301") == r"\'{e}"  # decomposed: the same letter
+    assert L.escape_text("Δv ± 5°") == r"$\Delta$v $\pm$ 5$^\circ$"
+    assert L.escape_text("Фобос", keep=frozenset("Фобс")) == "Фобос"
+    assert L.lossy_chars("Фобос") == frozenset("Фобс")
+    assert L.lossy_chars("🚀 rocket") == {"🚀"}
+    assert L.lossy_chars("a\x07b") == L.lossy_chars("Élan Δv ±") == frozenset()
+    every = [*map(chr, range(0x3000)), "🚀", "❤️", "\U0001f468\u200d\U0001f680"]
+    for c in every:  # ASCII, no control character, no "?" standing in for one
+        out = L.escape_text(c)
+        assert out.isascii() and not _controls(out), repr(c)
+        assert "?" not in out or "?" in unicodedata.normalize("NFKC", c), repr(c)
+
+
+def test_printable_shows_control_characters():
+    assert L.printable("plain Фобос 🚀") == "plain Фобос 🚀"
+    assert L.printable("a\x07b\x1b[31m\u202ec\nd\te") == (
+        r"a\x07b\x1b[31m\u202ec d e")
+    assert not _controls(L.printable("".join(map(chr, range(0x2100)))))
+
+
+def test_first_tex_error_takes_the_bang_line_and_its_context():
+    log = ("(./report.tex\n! LaTeX Error: Unicode character Ф (U+0424)\n"
+           "               not set up for use with LaTeX.\n\nSee the LaTeX "
+           "manual or LaTeX Companion for explanation.\nType  H <return>  for "
+           "immediate help.\n ...\n\nl.6 \\section*{booster-sym report: Фобос}\n"
+           "\n! ==> Fatal error occurred, no output PDF file produced!\n")
+    assert L.first_tex_error(log) == (
+        "! LaTeX Error: Unicode character Ф (U+0424) not set up for use with "
+        "LaTeX.", r"l.6 \section*{booster-sym report: Фобос}")
+    wrapped = "! Font \\TU/lmr/m/n/10=[lmroman10-regular]:+tlig; at 10pt " \
+              "not loadable: metric da\nta not found or bad.\n<to be read " \
+              "again>\nl.112 ...\n"
+    assert L.first_tex_error(wrapped)[0].endswith("metric data not found or bad.")
+    assert L.first_tex_error("no error here\nlast line\n") == ("last line", "")
+
+
+def test_text_plan_without_lualatex_spells_in_ascii(monkeypatch):
+    from booster_sym.latex import pdf as latex_pdf
+
+    assert L.text_plan(["plain", "Élan Δv"]) == L.TextPlan()
+    real = latex_pdf.shutil.which
+    monkeypatch.setattr(latex_pdf.shutil, "which",
+                        lambda name: None if name == "lualatex" else real(name))
+    plan = L.text_plan(_NAMES)
+    assert plan.engines == L.ENGINES and plan.preamble == () and not plan.keep
+    assert plan.lossy == frozenset("Фобс🚀")
+    assert plan.escape("Фобос") == "Fobos"
+    assert L.text_plan(_NAMES, unicode_engine=False) == plan
+
+
+def test_text_plan_keeps_what_lualatex_sets(monkeypatch):
+    from booster_sym.latex import pdf as latex_pdf
+
+    pre = (r"\usepackage{fontspec}",)
+    monkeypatch.setattr(latex_pdf.shutil, "which", lambda name: "/bin/" + name)
+    monkeypatch.setattr(latex_pdf, "_lualatex_sets",
+                        lambda chars, exe, timeout: (pre, frozenset("Фобс")))
+    plan = L.text_plan(_NAMES)
+    assert plan == L.TextPlan(("lualatex",), pre, frozenset("Фобс"),
+                              frozenset("🚀"))
+    assert plan.escape("🚀 Фобос\x07") == r"[U+1F680] Фобос\textbackslash{}x07"
+
+
+def test_fallback_fonts_cover_the_characters(monkeypatch):
+    import subprocess
+
+    from booster_sym.latex import pdf as latex_pdf
+
+    listing = ("/f/Serif.ttf|S Serif|20-7e 410-44f\n"
+               "/f/SerifBold.ttf|S Serif|20-7e 400-4ff\n"
+               "/f/Sans.ttf|S Sans|20-7e 400-4ff 3b1-3c9\n"
+               "/f/ColorEmoji.ttf|Color Emoji|1f680\n"
+               "/f/bitmap.pcf.gz|Fixed|20-7e 1f680\n")
+    monkeypatch.setattr(latex_pdf.shutil, "which", lambda name: "/bin/" + name)
+    monkeypatch.setattr(latex_pdf.subprocess, "run", lambda *a, **k:
+                        subprocess.CompletedProcess(a, 0, listing, ""))
+    assert latex_pdf._fonts_for(set("Фобос")) == ["/f/Serif.ttf"]
+    assert latex_pdf._fonts_for(set("Фαѣ")) == ["/f/Sans.ttf"]
+    assert latex_pdf._fonts_for(set("🚀")) == []
+
+
+@pytest.mark.skipif(not (shutil.which("pdflatex") or shutil.which("lualatex")),
+                    reason="no TeX engine on PATH")
+def test_escaped_names_compile(tmp_path):
+    """Every escape compiles, with the engine and preamble of its plan."""
+    from booster_sym.latex.layout import _GREEK, _LETTERS, _TRANSLIT
+
+    text = (" ".join(_NAMES) + " " + "".join(_LETTERS) + "".join(_GREEK)
+            + "".join(_TRANSLIT) + "".join(map(chr, range(0xc0, 0x180)))
+            + "".join(map(chr, range(0x400, 0x460))) + " ǖ ǻ ệ ﬁ Ａ \u2009x")
+    plan = L.text_plan([text])
+    body = plan.escape(text)
+    assert not _controls(body)
+    tex = tmp_path / "names.tex"
+    tex.write_text("\n".join([r"\documentclass{article}", *plan.preamble,
+                              r"\begin{document}", r"\tracinglostchars=2",
+                              body, r"\section*{" + body + "}",
+                              r"\end{document}", ""]), "utf-8")
+    pdf = L.compile_pdf(tex, engines=plan.engines)
+    assert pdf is not None and pdf.read_bytes().startswith(b"%PDF")
+    log = tex.with_suffix(".log").read_text("utf-8", errors="replace")
+    assert "Missing character" not in log
+
+
 def test_equation_latex_and_fragments():
     eq = equation_summary_A1(1)["A1-3"]
     text = L.equation_latex(eq)
@@ -342,12 +463,13 @@ def test_compile_pdf_without_engine(tmp_path, monkeypatch):
 
 _PUBLIC = {
     "typeset": ("symbol_names", "tex"),
-    "layout": ("BUDGET", "strip_layout", "escape_text"),
+    "layout": ("BUDGET", "strip_layout", "escape_text", "printable", "lossy_chars"),
     "items": ("Emitted", "errata_for", "footnote_text", "TEXT_ERRATA_ITEMS"),
     "summaries": ("equation_latex", "summary_A1", "summary_A2", "fig2",
                   "summary1", "emitted"),
     "document": ("latex_document", "write_latex"),
-    "pdf": ("ENGINES", "compile_pdf"),
+    "pdf": ("ENGINES", "compile_pdf", "first_tex_error", "TexError", "TextPlan",
+            "text_plan"),
 }
 
 
@@ -372,6 +494,7 @@ def test_pdf_and_text_escapes_need_no_sympy():
 
     code = ("import sys\n"
             "from booster_sym.latex import compile_pdf, escape_text, strip_layout\n"
+            "from booster_sym.latex import printable, text_plan\n"
             "assert 'sympy' not in sys.modules, 'sympy imported'\n"
             "assert escape_text('a_b') == 'a\\\\_b'\n")
     res = subprocess.run([sys.executable, "-c", code], capture_output=True,
@@ -396,5 +519,26 @@ def test_compile_failure_reports_log(tmp_path):
     bad = tmp_path / "bad.tex"
     bad.write_text("\\documentclass{article}\\begin{document}\\nosuchmacro"
                    "\\end{document}\n")
-    with pytest.raises(RuntimeError, match="Undefined control sequence"):
+    with pytest.raises(RuntimeError, match="Undefined control sequence") as info:
         L.compile_pdf(bad)
+    err = info.value
+    assert isinstance(err, L.TexError) and err.returncode == 1
+    assert str(err) == (
+        "pdflatex failed (exit 1): ! Undefined control sequence. at "
+        r"l.1 \documentclass{article}\begin{document}\nosuchmacro"
+        f" (log: {tmp_path / 'bad.log'})")
+    assert err.log == tmp_path / "bad.log" and err.log.exists()
+
+
+def test_compile_failure_without_log(tmp_path, monkeypatch):
+    """No log (the engine died early): the last line of its output."""
+    import subprocess
+
+    from booster_sym.latex import pdf as latex_pdf
+
+    monkeypatch.setattr(latex_pdf.shutil, "which", lambda name: "/bin/" + name)
+    monkeypatch.setattr(latex_pdf.subprocess, "run", lambda *a, **k:
+                        subprocess.CompletedProcess(a, 3, "", "fatal: no fmt\n"))
+    with pytest.raises(L.TexError) as info:
+        L.compile_pdf(tmp_path / "x.tex")
+    assert str(info.value) == "pdflatex failed (exit 3): fatal: no fmt"

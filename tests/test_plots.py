@@ -121,3 +121,75 @@ def test_the_numeric_modules_do_not_import_matplotlib():
     code = ("import sys, booster_sym.plots, booster_sym.compare, booster_sym.flight, "
             "booster_sym.report_doc; assert 'matplotlib' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+# --------------------------------------------------------------------------
+# the file format follows the suffix
+
+_SIGNATURES = {"png": b"\x89PNG\r\n\x1a\n", "pdf": b"%PDF-"}
+
+
+def _is(fmt: str, data: bytes) -> bool:
+    if fmt == "svg":
+        head = data[:400].decode("utf-8")
+        return head.startswith("<?xml") and "<svg" in data.decode("utf-8")
+    return data.startswith(_SIGNATURES[fmt])
+
+
+@pytest.mark.parametrize("suffix", ["png", "pdf", "svg", "PDF"])
+def test_bode_format_follows_the_suffix(tmp_path, suffix):
+    path = write_bode_levels(builtin_vehicle(), tmp_path / f"cmp.{suffix}")
+    assert path == tmp_path / f"cmp.{suffix}"
+    assert _is(suffix.lower(), path.read_bytes())
+    assert [p.name for p in tmp_path.iterdir()] == [path.name]
+
+
+@pytest.mark.parametrize("name", ["cmp.xyz", "cmp", "cmp.png.bak"])
+def test_an_unknown_suffix_is_refused_before_any_work(tmp_path, monkeypatch,
+                                                      name):
+    import booster_sym.plots as plots
+
+    def no_work(*args, **kw):
+        raise AssertionError("computed before checking the suffix")
+
+    monkeypatch.setattr(plots, "_bode_models", no_work)
+    with pytest.raises(ValueError) as info:
+        write_bode_levels(builtin_vehicle(), tmp_path / name)
+    msg = str(info.value)
+    assert msg.startswith(f"{tmp_path / name}: ") and "\n" not in msg
+    assert msg.endswith("use .png, .pdf, .svg")
+    assert list(tmp_path.iterdir()) == []
+    with pytest.raises(ValueError, match="xyz"):
+        write_locus_plots([], tmp_path / "figs", fmt="xyz")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_locus_plots_in_each_format_without_time_stamps(tmp_path):
+    steps = BoosterModel(builtin_vehicle()).locus()[:1]
+    for fmt in ("png", "pdf", "svg"):
+        (a,) = write_locus_plots(steps, tmp_path / "a", fmt=fmt)
+        (b,) = write_locus_plots(steps, tmp_path / "b", fmt=fmt)
+        assert a.name == f"locus_step_1.{fmt}" and _is(fmt, a.read_bytes())
+        assert a.read_bytes() == b.read_bytes()  # same figure, same file
+
+
+def test_titles_show_no_control_character_nor_missing_glyph(tmp_path,
+                                                             monkeypatch):
+    import warnings
+
+    import matplotlib.pyplot as plt
+
+    from booster_sym.plots import plot_locus_step
+
+    step = BoosterModel(builtin_vehicle()).locus()[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        ax = plot_locus_step(step, title="a\x07b 🚀 Фобос")
+        ax.figure.savefig(tmp_path / "t.png")
+    assert ax.get_title() == "a\\x07b [U+1F680] Фобос"
+    plt.close(ax.figure)
+    titles = []
+    monkeypatch.setattr("matplotlib.axes.Axes.set_title",
+                        lambda self, text, **kw: titles.append(text))
+    write_bode_levels(builtin_vehicle(), tmp_path / "b.svg", title="x\x1b[2Jy")
+    assert titles == ["x\\x1b[2Jy"]

@@ -87,3 +87,163 @@ def test_report_of_a_model_is_the_report_of_its_vehicle(tmp_path):
     a = report_html(v, tmp_path)
     b = report_html(BoosterModel(v, "approximate"), tmp_path)
     assert a == b
+
+
+# --------------------------------------------------------------------------
+# any vehicle name: non-Latin, emoji, control characters; with and without TeX
+
+_NAMES = ["Фобос", "🚀 rocket", "a\x07b"]
+_TEX = shutil.which("pdflatex") or shutil.which("lualatex")
+
+
+def _controls(text: str) -> list[str]:
+    return [c for c in text if c != "\n" and (ord(c) < 32 or 127 <= ord(c) < 160)]
+
+
+def _named(name):
+    from booster_sym.vehicle import builtin_vehicle
+
+    return builtin_vehicle().replace(name=name)
+
+
+def _capture_latex(monkeypatch):
+    """Record every .tex source write_report builds."""
+    from booster_sym import report_doc
+
+    seen = []
+    real = report_doc.report_latex
+
+    def spy(*args, **kw):
+        seen.append(real(*args, **kw))
+        return seen[-1]
+
+    monkeypatch.setattr(report_doc, "report_latex", spy)
+    return seen
+
+
+@pytest.mark.skipif(not _TEX, reason="no TeX engine on PATH")
+@pytest.mark.parametrize("name", _NAMES)
+def test_report_of_any_name_with_tex(tmp_path, monkeypatch, name):
+    import warnings
+
+    from booster_sym.latex import printable
+    from booster_sym.report_doc import write_report
+
+    seen = _capture_latex(monkeypatch)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("error", message=".*Glyph")  # from matplotlib
+        html_path, pdf_path = write_report(_named(name), tmp_path)
+    assert pdf_path is not None and pdf_path.read_bytes()[:5] == b"%PDF-"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report.html",
+                                                         "report.pdf"]
+    page = html_path.read_text("utf-8")
+    assert f"<h1>booster-sym report: {printable(name)}</h1>" in page
+    assert not _controls(page)
+    (tex,) = seen
+    assert not _controls(tex)
+    if name == "a\x07b":
+        assert r"\section*{booster-sym report: a\textbackslash{}x07b}" in tex
+    elif r"\usepackage{fontspec}" not in tex:  # pdflatex: ASCII, and says so
+        assert tex.isascii() and "report.html shows them as written" in tex
+
+
+@pytest.mark.parametrize("name", _NAMES)
+def test_report_of_any_name_without_tex(tmp_path, monkeypatch, name):
+    from booster_sym.latex import pdf as latex_pdf
+    from booster_sym.report_doc import write_report
+
+    monkeypatch.setattr(latex_pdf.shutil, "which", lambda cmd: None)
+    html_path, pdf_path = write_report(_named(name), tmp_path)
+    assert pdf_path is None
+    assert [p.name for p in tmp_path.iterdir()] == ["report.html"]
+    page = html_path.read_text("utf-8")
+    assert not _controls(page)
+    assert ("a\\x07b" if name == "a\x07b" else name) in page
+
+
+def test_report_tex_is_unchanged_for_ascii_names(tmp_path):
+    from booster_sym.latex import TextPlan, text_plan
+    from booster_sym.report_doc import _texts, blocks, report_latex
+    from booster_sym.vehicle import builtin_vehicle
+
+    v = builtin_vehicle()
+    content = blocks(v, tmp_path)
+    assert text_plan(_texts(v, content)) == TextPlan()
+    tex = report_latex(v, content, tmp_path)
+    assert tex.isascii() and "fontspec" not in tex and "ASCII" not in tex
+    assert tex.splitlines()[:2] == [r"\documentclass[10pt]{article}",
+                                    r"\usepackage[margin=2cm]{geometry}"]
+
+
+def _toml_named(tmp_path, name):
+    from importlib import resources
+
+    src = (resources.files("booster_sym") / "data/vehicles/example.toml").read_text()
+    lines = [f'name = "{name}"' if line.startswith("name =") else line
+             for line in src.splitlines()]
+    path = tmp_path / "vehicle.toml"
+    path.write_text("\n".join(lines) + "\n", "utf-8")
+    return path
+
+
+@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="no pdflatex")
+def test_tex_failure_is_one_line_with_the_tex_error_and_the_log_kept(
+        tmp_path, monkeypatch, capsys):
+    """A TeX run that fails: TeX's error, l.NN, and report.log beside the PDF."""
+    import booster_sym.latex as L
+
+    # what happened before: the Cyrillic passed to pdflatex as it is
+    monkeypatch.setattr(L, "text_plan", lambda texts, **kw: L.TextPlan(
+        engines=("pdflatex",), keep=frozenset("Фобс")))
+    out = tmp_path / "out"
+    assert main(["report", str(_toml_named(tmp_path, "Фобос")), "--out",
+                 str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and not _controls(err)
+    assert err.startswith("booster-sym: error: report.pdf: pdflatex failed (exit 1):"
+                          " ! LaTeX Error: Unicode character Ф (U+0424) not set "
+                          "up for use with LaTeX. at l.6 \\section*{booster-sym "
+                          "report: Фобос}")
+    assert err.rstrip().endswith(f"(log: {out / 'report.log'})")
+    assert "/tmp" not in err.replace(str(tmp_path), "")  # no temporary folder
+    assert sorted(p.name for p in out.iterdir()) == ["report.html", "report.log"]
+    assert "Unicode character" in (out / "report.log").read_text("utf-8")
+    monkeypatch.undo()  # the next good run removes the stale log
+    assert main(["report", str(_toml_named(tmp_path, "Фобос")), "--out",
+                 str(out)]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["report.html", "report.pdf"]
+
+
+@pytest.mark.parametrize("name", ["Фобос", "🚀 rocket"])
+def test_cli_report_of_a_non_latin_name(tmp_path, capsys, name):
+    out = tmp_path / "out"
+    assert main(["report", str(_toml_named(tmp_path, name)), "--out",
+                 str(out)]) == 0
+    captured = capsys.readouterr()
+    assert not _controls(captured.out + captured.err)
+    assert "warning" not in captured.err  # no "Glyph ... missing" from the plots
+    assert name in (out / "report.html").read_text("utf-8")
+
+
+def test_report_files_have_the_umask_permissions(tmp_path):
+    import os
+    import stat
+
+    from booster_sym.report_doc import write_report
+
+    old = os.umask(0o027)
+    try:
+        html_path, pdf_path = write_report(_named("Фобос"), tmp_path)
+    finally:
+        os.umask(old)
+    for path in [html_path] + ([pdf_path] if pdf_path else []):
+        assert stat.S_IMODE(path.stat().st_mode) == 0o640, path
+
+
+def test_report_into_a_path_under_a_file_names_it(tmp_path, capsys):
+    (tmp_path / "afile").write_text("x")
+    bad = tmp_path / "afile" / "rep"
+    assert main(["report", "--out", str(bad), "--no-pdf"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and str(bad) in err
+    assert "Not a directory" in err or "File exists" in err

@@ -27,7 +27,8 @@ One concept per module:
     and cut into breakable row tokens (sympy).
 :mod:`~booster_sym.latex.layout`
     Width estimate and row packing of LaTeX strings, :func:`strip_layout`,
-    :func:`escape_text` (plain strings, no sympy).
+    :func:`escape_text`, :func:`lossy_chars`, :func:`printable` (plain
+    strings, no sympy).
 :mod:`~booster_sym.latex.items`
     The registry :class:`Emitted` and the errata footnotes
     (:func:`errata_for`, :func:`footnote_text`).
@@ -37,11 +38,13 @@ One concept per module:
 :mod:`~booster_sym.latex.document`
     :func:`latex_document` and :func:`write_latex`.
 :mod:`~booster_sym.latex.pdf`
-    :func:`compile_pdf` (no sympy).
+    :func:`compile_pdf` and its :class:`TexError`, :func:`first_tex_error`,
+    and :func:`text_plan`, the engine and escapes for a document's plain
+    text (no sympy).
 
 The names are imported from their modules on first use, so that
-``from booster_sym.latex import compile_pdf, escape_text`` does not import
-sympy.
+``from booster_sym.latex import compile_pdf, escape_text, text_plan`` does
+not import sympy.
 
 Notes
 -----
@@ -64,6 +67,8 @@ __all__ = [
     "tex",
     "strip_layout",
     "escape_text",
+    "lossy_chars",
+    "printable",
     "equation_latex",
     "summary_A1",
     "summary_A2",
@@ -75,6 +80,10 @@ __all__ = [
     "latex_document",
     "write_latex",
     "compile_pdf",
+    "first_tex_error",
+    "TexError",
+    "TextPlan",
+    "text_plan",
     "TEXT_ERRATA_ITEMS",
 ]
 
@@ -84,6 +93,8 @@ _HOME = {
     "BUDGET": "layout",
     "strip_layout": "layout",
     "escape_text": "layout",
+    "lossy_chars": "layout",
+    "printable": "layout",
     "Emitted": "items",
     "errata_for": "items",
     "footnote_text": "items",
@@ -98,6 +109,10 @@ _HOME = {
     "write_latex": "document",
     "ENGINES": "pdf",
     "compile_pdf": "pdf",
+    "first_tex_error": "pdf",
+    "TexError": "pdf",
+    "TextPlan": "pdf",
+    "text_plan": "pdf",
 }
 """Public name -> the module of this package that defines it."""
 

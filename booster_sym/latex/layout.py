@@ -4,17 +4,19 @@ Plain strings only (no sympy): a side of an equation arrives as a list of
 :class:`_Token` (made by :mod:`booster_sym.latex.typeset`); :func:`_pack`
 fills display rows of :data:`BUDGET` characters greedily and :func:`_layout`
 sets ``left &= right`` on as many ``align`` rows as needed.
-:func:`strip_layout` removes that markup again, and :func:`escape_text`
-escapes plain text for LaTeX.
+:func:`strip_layout` removes that markup again, :func:`escape_text`
+escapes plain text for LaTeX (:func:`lossy_chars` tells what it can only
+transliterate) and :func:`printable` makes control characters visible.
 """
 
 from __future__ import annotations
 
 import re
+import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-__all__ = ["BUDGET", "strip_layout", "escape_text"]
+__all__ = ["BUDGET", "strip_layout", "escape_text", "printable", "lossy_chars"]
 
 BUDGET = 62.0
 """Estimated width of one display row, in characters of math (see ``_width``)."""
@@ -49,23 +51,210 @@ _ESCAPES = {
     ">": r"\textgreater{}", "|": r"\textbar{}",
 }
 
+_SPACES = frozenset("\t\n\r\v\f\x85\u2028\u2029")
+"""Line and page breaks: a space in one line of text."""
 
-def escape_text(text: str) -> str:
-    r"""Escape plain ASCII text (such as the errata's pseudo-math) for LaTeX.
+_BIDI = frozenset("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e"
+                  "\u2066\u2067\u2068\u2069")
+"""Bidirectional formatting characters (they reorder what a terminal shows)."""
 
-    ``_ ^ & % # { } \ ~ $`` and the characters ``< > |`` (which the default
-    OT1 font encoding would misprint) are replaced by their LaTeX commands.
+
+def _is_control(c: str) -> bool:
+    return unicodedata.category(c) in ("Cc", "Cs") or c in _BIDI
+
+
+def printable(text: str) -> str:
+    r"""``text`` with every control character made visible, on one line.
+
+    Line breaks and tabs become a space; any other control character (C0,
+    DEL, C1, a lone surrogate, a bidirectional override) is written as its
+    Python escape, ``\x07`` or ``\u202e``. Used for what reaches a terminal,
+    an HTML page, a figure or (through :func:`escape_text`) a ``.tex`` file.
 
     Parameters
     ----------
     text : str
+        Any text, such as a vehicle's name.
 
     Returns
     -------
     str
+        The same text where it holds no control character.
     """
-    return "".join(_ESCAPES.get(c, c) for c in text)
+    if text.isprintable():
+        return text
+    out = []
+    for c in text:
+        if c in _SPACES:
+            out.append(" ")
+        elif _is_control(c):
+            out.append(f"\\x{ord(c):02x}" if ord(c) < 0x100 else f"\\u{ord(c):04x}")
+        else:
+            out.append(c)
+    return "".join(out)
 
+
+# Non-ASCII text for an ASCII-only TeX input (pdflatex, OT1 font encoding)
+
+_ACCENTS = {
+    "\u0300": "`", "\u0301": "'", "\u0302": "^", "\u0303": "~", "\u0304": "=",
+    "\u0306": "u", "\u0307": ".", "\u0308": '"', "\u030a": "r", "\u030b": "H",
+    "\u030c": "v", "\u0323": "d", "\u0327": "c", "\u0331": "b",
+}
+"""Combining accent -> the LaTeX accent command that sets it in OT1."""
+
+_LETTERS = {
+    "ß": r"\ss{}", "æ": r"\ae{}", "Æ": r"\AE{}", "œ": r"\oe{}", "Œ": r"\OE{}",
+    "ø": r"\o{}", "Ø": r"\O{}", "ł": r"\l{}", "Ł": r"\L{}", "ı": r"\i{}",
+    "ȷ": r"\j{}", "¡": r"\textexclamdown{}", "¿": r"\textquestiondown{}",
+    "–": r"\textendash{}", "—": r"\textemdash{}", "‘": r"\textquoteleft{}",
+    "’": r"\textquoteright{}", "“": r"\textquotedblleft{}",
+    "”": r"\textquotedblright{}", "‚": ",", "„": ",,", "…": r"\ldots{}",
+    "\u00a0": "~", "§": r"\S{}", "¶": r"\P{}", "©": r"\copyright{}",
+    "£": r"\pounds{}", "†": r"\dag{}", "‡": r"\ddag{}", "°": r"$^\circ$",
+    "µ": r"$\mu$", "×": r"$\times$", "÷": r"$\div$", "±": r"$\pm$",
+    "−": r"$-$", "·": r"$\cdot$", "•": r"$\bullet$", "≈": r"$\approx$",
+    "≤": r"$\leq$", "≥": r"$\geq$", "≠": r"$\neq$", "→": r"$\to$",
+    "←": r"$\leftarrow$", "∞": r"$\infty$", "¹": r"$^1$", "²": r"$^2$",
+    "³": r"$^3$",
+}
+"""Characters LaTeX sets exactly from ASCII input (OT1 text or math)."""
+
+_GREEK = {
+    "α": r"\alpha", "β": r"\beta", "γ": r"\gamma", "δ": r"\delta",
+    "ε": r"\varepsilon", "ζ": r"\zeta", "η": r"\eta", "θ": r"\theta",
+    "ι": r"\iota", "κ": r"\kappa", "λ": r"\lambda", "μ": r"\mu", "ν": r"\nu",
+    "ξ": r"\xi", "ο": "o", "π": r"\pi", "ρ": r"\rho", "ς": r"\varsigma",
+    "σ": r"\sigma", "τ": r"\tau", "υ": r"\upsilon", "φ": r"\varphi",
+    "χ": r"\chi", "ψ": r"\psi", "ω": r"\omega", "Γ": r"\Gamma",
+    "Δ": r"\Delta", "Θ": r"\Theta", "Λ": r"\Lambda", "Ξ": r"\Xi", "Π": r"\Pi",
+    "Σ": r"\Sigma", "Υ": r"\Upsilon", "Φ": r"\Phi", "Ψ": r"\Psi",
+    "Ω": r"\Omega", "Α": "A", "Β": "B", "Ε": "E", "Ζ": "Z", "Η": "H",
+    "Ι": "I", "Κ": "K", "Μ": "M", "Ν": "N", "Ο": "O", "Ρ": "P", "Τ": "T",
+    "Χ": "X",
+}
+"""Greek letters (without accents) in math mode, Latin look-alike capitals."""
+
+_TRANSLIT = {
+    "а": "a", "б": "b", "в": "v", "г": "g", "д": "d", "е": "e", "ё": "yo",
+    "ж": "zh", "з": "z", "и": "i", "й": "y", "к": "k", "л": "l", "м": "m",
+    "н": "n", "о": "o", "п": "p", "р": "r", "с": "s", "т": "t", "у": "u",
+    "ф": "f", "х": "kh", "ц": "ts", "ч": "ch", "ш": "sh", "щ": "shch",
+    "ъ": "", "ы": "y", "ь": "'", "э": "e", "ю": "yu", "я": "ya", "є": "ye",
+    "і": "i", "ї": "yi", "ґ": "g", "ў": "u", "ђ": "dj", "ј": "j", "љ": "lj",
+    "њ": "nj", "ћ": "c", "џ": "dz", "ѓ": "g", "ќ": "k", "ѕ": "dz",
+    "ð": "d", "þ": "th", "đ": "d", "ħ": "h", "ŋ": "ng", "ĸ": "k",
+    "€": "EUR", "«": "<<", "»": ">>", "‹": "<", "›": ">", "™": "(TM)",
+    "®": "(R)",
+}
+"""Lossy ASCII spellings: Cyrillic (BGN/PCGN-like), a few letters and signs.
+
+Capitals are the capitalized lower-case spelling (``Щ`` -> ``Shch``).
+"""
+
+
+def _exact(c: str) -> str | None:
+    """The LaTeX of ``c`` from ASCII input, if it sets ``c`` itself."""
+    if c in _LETTERS:
+        return _LETTERS[c]
+    if unicodedata.category(c) == "Zs":  # spaces: no-break ones stay unbroken
+        return "~" if c in "\u00a0\u2007\u202f" else " "
+    if c in _GREEK:
+        g = _GREEK[c]
+        return g if g.isascii() and g.isalpha() else f"${g}$"
+    base, *marks = unicodedata.normalize("NFD", c)
+    if not marks or not (base.isascii() and base.isalpha()) or any(
+            m not in _ACCENTS for m in marks):
+        return None
+    out = {"i": r"\i{}", "j": r"\j{}"}.get(base, base) if marks[0] not in (
+        "\u0323", "\u0327", "\u0331") else base
+    for m in marks:
+        out = rf"\{_ACCENTS[m]}{{{out}}}"
+    return out
+
+
+def _lossy(c: str) -> str:
+    """An ASCII spelling of ``c`` that LaTeX can set (not ``c`` itself)."""
+    low = c.lower()
+    if low in _TRANSLIT:
+        t = _TRANSLIT[low]
+        return t.capitalize() if c != low else t
+    if c in _TRANSLIT:
+        return _TRANSLIT[c]
+    if c == "\u200d" or unicodedata.name(c, "").startswith("VARIATION SELECTOR"):
+        return ""  # invisible parts of an emoji sequence
+    base = unicodedata.normalize("NFD", c)
+    stripped = "".join(x for x in base if not unicodedata.combining(x))
+    if stripped and stripped != c and all(_exact(x) or " " <= x <= "~"
+                                          for x in stripped):
+        return "".join(_exact(x) or x for x in stripped)
+    folded = unicodedata.normalize("NFKC", c)
+    if folded != c and folded.isascii() and folded.isprintable():
+        return "".join(_ESCAPES.get(x, x) for x in folded)
+    return f"[U+{ord(c):04X}]"
+
+
+def lossy_chars(text: str) -> frozenset[str]:
+    """The characters of ``text`` that :func:`escape_text` only transliterates.
+
+    Printable ASCII, accented Latin letters, Greek letters and the common
+    typographic signs are set exactly from ASCII input; what is left (for
+    example Cyrillic, CJK, emoji) is returned.
+
+    Parameters
+    ----------
+    text : str
+        Plain text.
+
+    Returns
+    -------
+    frozenset of str
+        The characters set as an ASCII spelling, not as themselves.
+    """
+    if text.isascii():
+        return frozenset()
+    text = unicodedata.normalize("NFC", text)
+    return frozenset(c for c in set(text) if not c.isascii() and not _is_control(c)
+                     and c not in _SPACES and _exact(c) is None)
+
+
+def escape_text(text: str, keep: frozenset[str] | set[str] = frozenset()) -> str:
+    r"""Escape plain text (a vehicle's name, the errata's pseudo-math) for LaTeX.
+
+    ``_ ^ & % # { } \ ~ $`` and the characters ``< > |`` (which the default
+    OT1 font encoding would misprint) are replaced by their LaTeX commands.
+    Line breaks and tabs become spaces and other control characters their
+    visible escapes (``\x07``, as :func:`printable`), so none reaches TeX.
+    Other non-ASCII characters not in ``keep`` are written in ASCII: accented
+    Latin letters with accent commands (``\'{e}``), Greek letters in math,
+    common signs with their commands, and anything else as an ASCII spelling
+    (:func:`lossy_chars`: Cyrillic transliterated, ``[U+1F680]`` for the rest),
+    so the result compiles with pdflatex.
+
+    Parameters
+    ----------
+    text : str
+        Plain text.
+    keep : set of str, optional
+        Non-ASCII characters to pass through as they are, for an engine that
+        sets them (lualatex with a font that has them).
+
+    Returns
+    -------
+    str
+        LaTeX text mode source; pure ASCII when ``keep`` is empty.
+    """
+    if text.isascii() and text.isprintable():
+        return "".join(_ESCAPES.get(c, c) for c in text)
+    out = []
+    for c in printable(unicodedata.normalize("NFC", text)):
+        if c in _ESCAPES:
+            out.append(_ESCAPES[c])
+        elif c.isascii() or c in keep:
+            out.append(c)
+        else:
+            out.append(_exact(c) or _lossy(c))
+    return "".join(out)
 
 
 # width estimate and row packing
