@@ -56,8 +56,8 @@ class ModeCase:
     i : int
         Mode number.
     case : int or None
-        1-4, or None where it is undefined (``lambda_rg = 0``, ``l_i = 0``,
-        ``a_bar_i <= 0``).
+        1-4, or None where it is undefined (``lambda_rg = 0``, ``phi_g = 0``,
+        ``l_i = 0``, ``a_bar_i <= 0``).
     slope_ratio : float
         ``lambda_rg_i / phi_g_i``.
     frequency_ratio : float or None
@@ -117,8 +117,10 @@ def mode_case(model: Model, i: int, form: str | None = None) -> ModeCase:
         notes.append("no real tail-wags-dog frequency (l_i = 0 or omega_zi^2 < 0)")
     else:
         ratio = M.resonance / math.sqrt(wz_sq)
-    if lam_rg == 0 or not math.isfinite(slope):
+    if lam_rg == 0:
         notes.append("mode not seen by the rate gyro")
+    elif not math.isfinite(slope):
+        notes.append("phi_g = 0: lambda_G/phi_g undefined")
     if lam_rg != lam_ig:
         notes.append("lambda_rg != lambda_ig: the cases assume equal slopes; "
                      "classified by the rate gyro")

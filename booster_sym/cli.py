@@ -24,7 +24,10 @@ Sub-commands
 ``cache info|clear``
     Where the compiled models are cached, what is there; empty the cache.
 
-Bad input gives one line on stderr and exit code 2.
+Bad input gives one line on stderr and exit code 2: a vehicle file outside the
+numeric domain too (:data:`booster_sym.vehicle.DOMAIN`). Every ``--json``
+document is strict JSON (``null`` where a quantity does not exist, named in its
+``warnings`` list). Every warning is printed once, on stderr.
 """
 
 from __future__ import annotations
@@ -173,13 +176,20 @@ def _derive(args: argparse.Namespace) -> int:
         out = derive_json(args.modes)
         if check is not None:
             out["check"] = check.as_dict()
-        _emit(json.dumps(out, indent=2))
+        _emit(_json(out))
     else:
         text = derive_text(args.modes)
         if check is not None:
             text += "\n" + check.as_text()
         _emit(text)
     return status
+
+
+def _json(doc: dict) -> str:
+    """The document as strict JSON: no NaN or Infinity (null, named in warnings)."""
+    from booster_sym.report import strict_json
+
+    return json.dumps(strict_json(doc), indent=2, allow_nan=False)
 
 
 def _vehicle(path):
@@ -190,24 +200,35 @@ def _vehicle(path):
                           else load_vehicle(path))
 
 
-def _with_warnings(fn):
-    """Run ``fn()``; print the warnings it raised as one line each on stderr.
+_PRINTED: set = set()
+"""The warnings printed in this run (by case where a warning names one)."""
 
-    :class:`booster_sym.numeric.ModelWarning` is not repeated: the vehicle's
-    validation has already named the same degenerate case, with the file
-    and the field.
+
+def _with_warnings(fn, where: str = ""):
+    """Run ``fn()``; print each warning it raised once, one line, on stderr.
+
+    A warning that names a degenerate case (a
+    :class:`~booster_sym.vehicle.VehicleWarning` or
+    :class:`~booster_sym.numeric.ModelWarning` with a ``code``) is printed once
+    per run and case (field and code): the vehicle's validation and the
+    analyses name the same case once. Others are printed once per text.
+    ``where`` (the vehicle file) prefixes a model warning's message.
     """
     from booster_sym.numeric import ModelWarning
+    from booster_sym.vehicle import _one_line
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         out = fn()
-    seen: set[str] = set()
     for w in caught:
-        msg = str(w.message)
-        if issubclass(w.category, ModelWarning) or msg in seen:
+        msg = _one_line(str(w.message))
+        code = getattr(w.message, "code", "")
+        key = (getattr(w.message, "field", ""), code) if code else msg
+        if key in _PRINTED:
             continue
-        seen.add(msg)
+        _PRINTED.add(key)
+        if issubclass(w.category, ModelWarning) and where:
+            msg = f"{_one_line(where)}: {msg}"
         print(f"booster-sym: warning: {msg}", file=sys.stderr)
     return out
 
@@ -225,22 +246,31 @@ def _analyze(args: argparse.Namespace) -> int:
             raise _InputError("--precision", "is for the simplified and "
                               "approximate models")
         if args.json:
-            text = _with_warnings(lambda: json.dumps(
-                full_json(vehicle, args.input, args.output), indent=2))
+            text = _with_warnings(lambda: _json(
+                full_json(vehicle, args.input, args.output)), vehicle.path)
         else:
-            text = _with_warnings(lambda: full_text(vehicle, args.input, args.output))
+            text = _with_warnings(lambda: full_text(vehicle, args.input, args.output),
+                                  vehicle.path)
         _emit(text)
         return EXIT_OK
     if args.input != "delta":
         raise _InputError("--input", "delta_a needs --level full")
     if args.output != "delta_c2":
         raise _InputError("--output", "gyro outputs need --level full")
-    if args.json:
-        text = _with_warnings(lambda: json.dumps(
-            analyze_json(vehicle, args.level, args.precision), indent=2))
-    else:
-        text = _with_warnings(lambda: analyze_text(vehicle, args.level,
-                                                   args.precision))
+    try:
+        if args.json:
+            text = _with_warnings(lambda: _json(
+                analyze_json(vehicle, args.level, args.precision)), vehicle.path)
+        else:
+            text = _with_warnings(lambda: analyze_text(vehicle, args.level,
+                                                       args.precision), vehicle.path)
+    except ArithmeticError as err:
+        if args.precision is None:
+            raise
+        raise _InputError("--precision", f"the mpmath route cannot evaluate "
+                          f"{vehicle.path} ({type(err).__name__}: a degenerate "
+                          "case, see the warnings); the default route answers "
+                          "without --precision") from None
     _emit(text)
     return EXIT_OK
 
@@ -248,16 +278,23 @@ def _analyze(args: argparse.Namespace) -> int:
 def _compare(args: argparse.Namespace) -> int:
     from booster_sym.compare import compare_json, compare_text
 
+    if args.plot:
+        from booster_sym.plots import plot_format
+
+        try:
+            plot_format(args.plot)
+        except ValueError as err:
+            raise _InputError("--plot", str(err)) from None
     vehicle = _vehicle(args.vehicle)
     if args.json:
-        text = _with_warnings(lambda: json.dumps(compare_json(vehicle), indent=2))
+        text = _with_warnings(lambda: _json(compare_json(vehicle)), vehicle.path)
     else:
-        text = _with_warnings(lambda: compare_text(vehicle))
+        text = _with_warnings(lambda: compare_text(vehicle), vehicle.path)
     if args.plot:
         from booster_sym.plots import write_bode_levels
 
-        path = write_bode_levels(vehicle, args.plot,
-                                 title=f"{vehicle.name}: model levels")
+        path = _with_warnings(lambda: write_bode_levels(
+            vehicle, args.plot, title=f"{vehicle.name}: model levels"), vehicle.path)
         print(f"booster-sym: wrote {path}", file=sys.stderr)
     _emit(text)
     return EXIT_OK
@@ -269,7 +306,7 @@ def _export(args: argparse.Namespace) -> int:
 
     vehicle = _vehicle(args.vehicle)
     path = _with_warnings(lambda: write_export(BoosterModel(vehicle, args.level),
-                                               args.format, args.out))
+                                               args.format, args.out), vehicle.path)
     print(path)
     return EXIT_OK
 
@@ -280,7 +317,8 @@ def _report(args: argparse.Namespace) -> int:
     vehicle = _vehicle(args.vehicle)
     try:
         html_path, pdf_path = _with_warnings(
-            lambda: write_report(vehicle, args.out, pdf=not args.no_pdf))
+            lambda: write_report(vehicle, args.out, pdf=not args.no_pdf),
+            vehicle.path)
     except RuntimeError as err:  # LaTeX failed: say so on one line
         print(f"booster-sym: error: report.pdf: {str(err).splitlines()[0]}",
               file=sys.stderr)
@@ -323,8 +361,10 @@ def _locus(args: argparse.Namespace) -> int:
     vehicle = _vehicle(args.vehicle)
     if vehicle.n_modes == 0:
         raise _InputError("modes", f"{vehicle.path} has no bending modes to add")
-    steps = _with_warnings(lambda: BoosterModel(vehicle, args.level).locus())
-    for path in write_locus_plots(steps, args.out):
+    steps = _with_warnings(lambda: BoosterModel(vehicle, args.level).locus(),
+                           vehicle.path)
+    for path in _with_warnings(lambda: write_locus_plots(steps, args.out),
+                               vehicle.path):
         print(path)
     return EXIT_OK
 
@@ -350,6 +390,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     from booster_sym.vehicle import VehicleError
 
     args = build_parser().parse_args(argv)
+    _PRINTED.clear()
     try:
         if args.command == "derive":
             return _derive(args)
@@ -369,6 +410,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (VehicleError, _InputError) as err:
         print(f"booster-sym: error: {err}", file=sys.stderr)
         return EXIT_USAGE
+    except ArithmeticError as err:  # inside the numeric domain: a bug, said once
+        from booster_sym.vehicle import _one_line
+
+        where = getattr(args, "vehicle", None) or "<built-in:example>"
+        print(f"booster-sym: error: {_one_line(where)}: the float64 route failed "
+              f"({type(err).__name__}: {_one_line(str(err))}); please report it",
+              file=sys.stderr)
+        return EXIT_FAIL
     except BrokenPipeError:  # e.g. piped into head: stop quietly
         import os
 

@@ -112,6 +112,21 @@ def match(ref: np.ndarray, other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return ref[r], other[c]
 
 
+def _mode_pole_error(poles: np.ndarray, full_poles: np.ndarray, f: complex
+                     ) -> float:
+    """Relative error of the model's pole nearest ``f`` from the full one's.
+
+    Relative to the full model's pole, or to the model's where that is 0
+    (0 where both are); ``nan`` where either model has no pole.
+    """
+    if len(poles) == 0 or len(full_poles) == 0:
+        return float("nan")
+    mine = poles[np.argmin(np.abs(poles - f))]
+    ref = full_poles[np.argmin(np.abs(full_poles - f))]
+    scale = abs(ref) if ref != 0 else abs(mine)
+    return float(abs(mine - ref) / scale) if scale > 0 else 0.0
+
+
 def _rel(a, b):
     den = np.where(np.abs(a) > 0, np.abs(a), 1.0)
     return np.abs(a - b) / den
@@ -247,16 +262,20 @@ def band_errors(full: BoosterModel, model: BoosterModel, points: int = 40,
     Returns
     -------
     gains_db, phases_deg : list of float
-        Per mode.
+        Per mode; ``inf`` or ``nan`` where one response vanishes and the other
+        does not (``null`` in :func:`compare_json`).
     """
     centres = mode_resonances(full) if resonances is None else resonances
     if full_band is None:
         full_band = band_response(full, points, centres)
     gains, phases = [], []
     for f, o in zip(full_band, band_response(model, points, centres), strict=True):
-        ratio = o / f
-        gains.append(float(np.max(np.abs(20 * np.log10(np.abs(ratio))))))
-        phases.append(float(np.max(np.abs(np.degrees(np.angle(ratio))))))
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            ratio = np.where((f == 0) & (o == 0), 1.0 + 0j, o / f)
+            gain = np.abs(20 * np.log10(np.abs(ratio)))
+            phase = np.abs(np.degrees(np.angle(ratio)))
+        gains.append(float(np.max(gain)))
+        phases.append(float(np.max(phase)))
     return gains, phases
 
 
@@ -305,11 +324,7 @@ def compare_levels(full: Any, models: Sequence[BoosterModel] | None = None
         mp_, op = match(pf, P)
         mz, oz = match(zf, z)
         g, ph = band_errors(full, model, full_band=full_band, resonances=centres)
-        per_mode = []
-        for f in upper:  # each mode's upper pole: nearest model and full poles
-            mine = P[np.argmin(np.abs(P - f))]
-            ref = pf[np.argmin(np.abs(pf - f))]
-            per_mode.append(float(abs(mine - ref) / abs(ref)))
+        per_mode = [_mode_pole_error(P, pf, f) for f in upper]
         out[model.label] = LevelResult(model.label, P, z, _rel(mp_, op),
                                        _rel(mz, oz), mp_, mz, g, ph, per_mode,
                                        model)
@@ -324,13 +339,23 @@ def _json_key(result: LevelResult) -> str:
     return result.level
 
 
-def _json(name: str, res: Mapping[str, LevelResult | dict]) -> dict:
+def _json(name: str, res: Mapping[str, LevelResult | dict],
+          notes: Sequence[str] = ()) -> dict:
+    from booster_sym.report import strict_json
+
     full = res["full"]
-    return {"vehicle": name,
-            "full": {"poles": [[float(x.real), float(x.imag)] for x in full["poles"]],
-                     "zeros": [[float(x.real), float(x.imag)] for x in full["zeros"]]},
-            "levels": {_json_key(v): v.as_dict() for k, v in res.items()
-                       if k != "full"}}
+    return strict_json({
+        "vehicle": name,
+        "full": {"poles": [[float(x.real), float(x.imag)] for x in full["poles"]],
+                 "zeros": [[float(x.real), float(x.imag)] for x in full["zeros"]]},
+        "levels": {_json_key(v): v.as_dict() for k, v in res.items()
+                   if k != "full"},
+        "warnings": list(notes)})
+
+
+def _notes(full: BoosterModel) -> list[str]:
+    """The vehicle's degenerate cases (the simplified level's Fig. 2 notes)."""
+    return list(full.with_level("simplified").fig2(warn=False).warnings)
 
 
 def compare_json(source: Any, models: Sequence[BoosterModel] | None = None
@@ -347,12 +372,20 @@ def compare_json(source: Any, models: Sequence[BoosterModel] | None = None
     Returns
     -------
     dict
-        ``vehicle`` (name), ``full`` (``poles``, ``zeros`` as ``[re, im]``)
-        and ``levels``: per model (an assumption alone under its name,
-        e.g. ``"aero"``) :meth:`LevelResult.as_dict`.
+        ``vehicle`` (name), ``full`` (``poles``, ``zeros`` as ``[re, im]``),
+        ``levels``: per model (an assumption alone under its name,
+        e.g. ``"aero"``) :meth:`LevelResult.as_dict`, and ``warnings``.
+        Strict JSON: an error that does not exist (a band where one response
+        vanishes) is ``null``, named in ``warnings``
+        (:func:`booster_sym.report.strict_json`).
     """
     full = _full_of(source)
-    return _json(full.name, compare_levels(full, models))
+    return _json(full.name, compare_levels(full, models), _notes(full))
+
+
+def _fmt(x: float, spec: str) -> str:
+    """``x`` formatted, ``-`` where it is not finite."""
+    return format(x, spec) if np.isfinite(x) else "-"
 
 
 def compare_text(source: Any, models: Sequence[BoosterModel] | None = None
@@ -370,9 +403,12 @@ def compare_text(source: Any, models: Sequence[BoosterModel] | None = None
     -------
     str
     """
+    from booster_sym.report import printable
+
     full = _full_of(source)
     res = compare_levels(full, models)
-    lines = [f"Vehicle: {full.name}: model levels against the full A-1", "",
+    lines = [f"Vehicle: {printable(full.name)}: model levels against the full A-1",
+             "",
              f"  {'level':18s} {'max zero err':>12s} {'mode pole err':>26s} "
              f"{'band gain dB':>24s} {'band phase deg':>24s}"]
     for label, r in res.items():
@@ -380,10 +416,10 @@ def compare_text(source: Any, models: Sequence[BoosterModel] | None = None
             continue
         v = r.as_dict()
         lines.append(
-            f"  {label:18s} {v['max_zero_error']:12.2e} "
-            f"{' '.join(f'{x:.1e}' for x in v['mode_pole_errors']):>26s} "
-            f"{' '.join(f'{x:.2f}' for x in v['band_gain_db']):>24s} "
-            f"{' '.join(f'{x:.1f}' for x in v['band_phase_deg']):>24s}")
+            f"  {label:18s} {_fmt(v['max_zero_error'], '.2e'):>12s} "
+            f"{' '.join(_fmt(x, '.1e') for x in v['mode_pole_errors']):>26s} "
+            f"{' '.join(_fmt(x, '.2f') for x in v['band_gain_db']):>24s} "
+            f"{' '.join(_fmt(x, '.1f') for x in v['band_phase_deg']):>24s}")
     lines += ["", "  (errors relative to the full model; band = 0.8..1.25 x each "
               "mode's resonance; an assumption 'alone' is applied to the full model)"]
     return "\n".join(lines)

@@ -167,9 +167,10 @@ class FullModel:
         """
         R = self.system_matrix(values)
         w = reference_frequency(values, count_modes(values))
-        z, zr, _ = matrix_polynomial_roots(R, w)
-        P, pr, _ = matrix_polynomial_roots(R[:, :-1, :-1], w)
-        return (Zeros(z, zr, "full-A1-rosenbrock"), Zeros(P, pr, "full-A1-det-M"))
+        z, zr, _, zb = matrix_polynomial_roots(R, w, with_bounds=True)
+        P, pr, _, pb = matrix_polynomial_roots(R[:, :-1, :-1], w, with_bounds=True)
+        return (Zeros(z, zr, "full-A1-rosenbrock", error_bounds=zb),
+                Zeros(P, pr, "full-A1-det-M", error_bounds=pb))
 
 
 @cache

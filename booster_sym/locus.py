@@ -36,10 +36,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from booster_sym._assign import linear_assignment
-from booster_sym.numeric import quadratic_roots
+from booster_sym.numeric import quadratic_roots, warn_case
 from booster_sym.roots import INFINITE, Model, as_model, zeros
 
-__all__ = ["Branch", "LocusStep", "successive_locus", "open_loop_zeros"]
+__all__ = ["Branch", "LocusStep", "successive_locus", "open_loop_zeros",
+           "monic_gain"]
 
 
 @dataclass(frozen=True)
@@ -49,9 +50,11 @@ class Branch:
     Attributes
     ----------
     start : complex
-        The open-loop pole it leaves (a root of ``A_j``).
+        The open-loop pole it leaves (a root of ``A_j``), or ``inf`` for a
+        branch that comes from infinity (``B_j`` of higher degree than
+        ``A_j``, as where ``I_E = 0``).
     start_kind : str
-        ``"mode j pole"`` or ``"previous zero"``.
+        ``"mode j pole"``, ``"previous zero"`` or ``"infinity"``.
     end : complex or None
         The zero it reaches at ``k = K_j`` (None: at infinity).
     path : numpy.ndarray
@@ -81,12 +84,17 @@ class LocusStep:
     K : float
         The paper's gain ``K_j`` (every factor normalized to 1 at ``p = 0``).
     k : float
-        The monic (Evans) gain ``k_j = K_j c_B/c_A``.
-    criterion : int
-        180 (the "180 deg criterion") if ``K > 0``, else 0, for the normalized
-        form.
-    criterion_monic : int
-        The same for the monic form and the sign of ``k``.
+        The monic (Evans) gain ``k_j = K_j c_B/c_A``; where the normalized
+        form does not exist (``K_j`` not finite or 0, a root of ``A_j`` at
+        ``p = 0``) it is taken from the monic polynomials themselves
+        (:func:`monic_gain`): it exists in every degenerate case.
+    criterion : int or None
+        180 (the "180 deg criterion") if ``K > 0``, 0 if ``K < 0``, for the
+        normalized form; None where ``K`` is 0 or does not exist (not finite:
+        ``a_bar_j = 0``, ``S_theta = 0``).
+    criterion_monic : int or None
+        The same for the monic form and the sign of ``k`` (None where ``k`` is
+        0 or not finite).
     poles : numpy.ndarray
         The open-loop poles, the roots of ``A_j``: the zeros found so far,
         then the two poles of mode ``j`` (rad/s).
@@ -101,20 +109,24 @@ class LocusStep:
         The accepted continuation parameters ``t = k/K_j``, from 0 to 1.
     rejected_steps : int
         Continuation steps that were halved because a root moved too far.
+    notes : tuple of str
+        The degenerate cases of the step (``"modes[j]: ..."``; also issued as
+        :class:`~booster_sym.numeric.ModelWarning`).
     """
 
     mode: int
     included: tuple[int, ...]
     K: float
     k: float
-    criterion: int
-    criterion_monic: int
+    criterion: int | None
+    criterion_monic: int | None
     poles: np.ndarray
     open_loop_zeros: np.ndarray
     common: np.ndarray
     branches: tuple[Branch, ...]
     t: np.ndarray = field(repr=False)
     rejected_steps: int = 0
+    notes: tuple[str, ...] = ()
 
     @property
     def zeros(self) -> np.ndarray:
@@ -155,7 +167,9 @@ def open_loop_zeros(model: Model, j: int, included: Sequence[int],
         of the included modes.
     K : float
         ``-lambda_igj S_qj/S_theta``; where ``lambda_igj = 0`` the gyro factor
-        is ``(SR)_rd p`` and ``K = -lambda_rgj S_qj/S_theta`` instead.
+        is ``(SR)_rd p`` and ``K = -lambda_rgj S_qj/S_theta`` instead. Not
+        finite where it does not exist: ``inf`` where ``a_bar_j = 0``
+        (``S_qj`` infinite), ``nan`` where ``S_theta = 0``.
     note : str
         Which form was used.
     """
@@ -170,12 +184,16 @@ def open_loop_zeros(model: Model, j: int, included: Sequence[int],
         roots += list(quadratic_roots(0.0, num[0] / num[2]))
     note = "normalized"
     S_q = f.modes[j - 1].S_q
+
+    def over_S_theta(x: float) -> float:  # K does not exist where S_theta = 0
+        return x / f.S_theta if f.S_theta != 0 else float("nan")
+
     if lam_ig != 0:
-        K = -lam_ig * S_q / f.S_theta
+        K = over_S_theta(-lam_ig * S_q)
         if SR * lam_rg != 0:
             roots.append(complex(-lam_ig / (SR * lam_rg)))
     else:
-        K = -lam_rg * S_q / f.S_theta
+        K = over_S_theta(-lam_rg * S_q)
         roots.append(0j)
         note = "lambda_ig = 0: gyro factor (SR)_rd p, K = -lambda_rg S_q/S_theta"
     for i in included:
@@ -202,6 +220,96 @@ def _monic_ratio(poles: np.ndarray, zeros_: np.ndarray) -> float:
     mb, sb = log_c(zeros_)
     ma, sa = log_c(poles)
     return float(sb * sa * np.exp(mb - ma))
+
+
+def _relating(model, modes: Sequence[int], pv: complex) -> complex:
+    """``(RF)_b[delta; delta_c'']`` of the rigid body and ``modes`` at ``pv``.
+
+    The sum form from the Fig. 2 paths: ``(1 + SR p) theta_bar/delta -
+    sum_i (lambda_ig_i + SR lambda_rg_i p) q_i/delta``.
+    """
+    paths = model.path_coefficients()
+    SR = float(model.constant("SR_rd"))
+    num, den = paths["rigid"]
+    out = (1 + SR * pv) * _poly(num, pv) / (float(den[0]) * pv * pv)
+    for i in modes:
+        out += _mode_term(model, i, pv)
+    return complex(out)
+
+
+def _poly(c, pv: complex) -> complex:
+    """The polynomial with coefficients ``c`` (constant first) at ``pv``."""
+    return complex(sum(complex(x) * pv**k for k, x in enumerate(c)))
+
+
+def _mode_term(model, i: int, pv: complex) -> complex:
+    """Mode ``i``'s term ``-(lambda_ig + SR lambda_rg p) q_i/delta`` at ``pv``."""
+    num, den = model.path_coefficients()[f"mode_{i}"]
+    SR = float(model.constant("SR_rd"))
+    lam_ig = float(model.mode_array("lambda_ig")[i - 1])
+    lam_rg = float(model.mode_array("lambda_rg")[i - 1])
+    return -(lam_ig + SR * lam_rg * pv) * _poly(num, pv) / _poly(den, pv)
+
+
+def _log_monic(roots: np.ndarray, pv: complex) -> complex:
+    """``log prod(pv - r)`` (a sum of logarithms: no overflow)."""
+    return complex(np.sum(np.log(pv - np.asarray(roots, dtype=complex))))
+
+
+def monic_gain(model: Model, j: int, included: Sequence[int], poles: np.ndarray,
+               zeros_: np.ndarray) -> float:
+    """The monic (Evans) gain ``k_j`` of a step, from the monic polynomials.
+
+    The step's locus is ``1 + K_j B_j/A_j = T_j/RF_prev`` (mode ``j``'s term of
+    the relating function over that of the rigid body and the included
+    modes), and ``K_j B_j/A_j = k_j B~_j/A~_j`` with ``A~_j``, ``B~_j`` monic
+    with roots ``poles`` and ``zeros_``. So ``k_j = (T_j/RF_prev) A~_j/B~_j``
+    at any point off the roots; this needs no normalization at ``p = 0`` and
+    gives ``k_j`` where ``K_j`` does not exist (``a_bar_j = 0``) or vanishes
+    while the zeros move (``S_q_j = 0``, ``l_j != 0``). A second route to
+    ``K_j c_B/c_A`` elsewhere.
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        The vehicle (simplified or approximate level).
+    j : int
+        The mode added.
+    included : sequence of int
+        The modes already included.
+    poles, zeros_ : numpy.ndarray
+        The roots of ``A_j`` (the zeros so far and mode ``j``'s poles) and of
+        ``B_j`` (:func:`open_loop_zeros`).
+
+    Returns
+    -------
+    float
+        ``k_j`` (real; ``nan`` where ``RF_prev`` vanishes identically).
+    """
+    m = as_model(model)
+    roots = np.concatenate([np.asarray(poles, complex), np.asarray(zeros_, complex)])
+    roots = roots[np.isfinite(roots)]
+    scale = float(max(np.abs(roots).max(initial=0.0), m.reference_frequency()))
+    best, score = complex(scale, scale), -1.0
+    for k in (0, 1, -1, 2, -2, 3, -3):
+        for angle in (0.3, 0.7, 0.4, 0.6):
+            pt = scale * 2.0**k * np.exp(1j * np.pi * angle)
+            d = float(np.min(np.abs(pt - roots), initial=abs(pt))) / abs(pt)
+            if d > score:
+                best, score = complex(pt), d
+        if score >= 0.25:
+            break
+    with np.errstate(all="ignore"):
+        ratio = _mode_term(m, j, best) / _relating(m, included, best)
+        k = ratio * np.exp(_log_monic(poles, best) - _log_monic(zeros_, best))
+    return float(k.real) if np.isfinite(k) else float("nan")
+
+
+def _criterion(gain: float) -> int | None:
+    """180 for a positive gain, 0 for a negative one, None for 0 or not finite."""
+    if not np.isfinite(gain) or gain == 0:
+        return None
+    return 180 if gain > 0 else 0
 
 
 def _match(prev: np.ndarray, new: np.ndarray, big: float) -> np.ndarray:
@@ -268,14 +376,20 @@ def successive_locus(model: Model, order: Sequence[int] | None = None,
         pole_j = np.array(fig2.modes[j - 1].poles, dtype=complex)
         start = np.concatenate([prev, pole_j])
         kinds = ["previous zero"] * len(prev) + [f"mode {j} pole"] * 2
-        bz, K, _ = open_loop_zeros(m, j, included)
+        bz, K, form_note = open_loop_zeros(m, j, included)
         scale = max(float(np.abs(start[np.isfinite(start)]).max(initial=w)), w)
         common = np.array([a for a in start if np.isfinite(a) and
                            np.min(np.abs(bz - a), initial=np.inf) <= 1e-9 * scale],
                           dtype=complex)
         modes_ = included + [j]
-        size = len(start)
-        current = start.copy()
+        # branches from infinity where B_j has the higher degree (I_E = 0:
+        # the rigid body's tail-wags-dog pair is at infinity, not in A_j)
+        end = zeros(m, modes_, {j: 1.0}).values
+        extra = max(0, int(np.sum(np.abs(end) < big)) - len(start))
+        kinds += ["infinity"] * extra
+        tracked = np.concatenate([start, np.full(extra, np.inf + 0j)])
+        size = len(tracked)
+        current = tracked.copy()
         history = [current.copy()]
         ts = [0.0]
         t, dt, rejected = 0.0, 0.02, 0
@@ -306,15 +420,37 @@ def successive_locus(model: Model, order: Sequence[int] | None = None,
         branches = []
         for b in range(size):
             end = paths[-1, b]
-            fixed = bool(np.any(np.abs(common - start[b]) <= 1e-9 * scale))
-            branches.append(Branch(complex(start[b]), kinds[b],
+            fixed = bool(np.isfinite(tracked[b]) and np.any(
+                np.abs(common - tracked[b]) <= 1e-9 * scale))
+            branches.append(Branch(complex(tracked[b]), kinds[b],
                                    complex(end) if np.isfinite(end) else None,
                                    paths[:, b], fixed))
-        sign = _monic_ratio(start, bz)
-        steps.append(LocusStep(j, tuple(included), K, K * sign,
-                               180 if K > 0 else 0, 180 if K * sign > 0 else 0,
-                               start, bz, common, tuple(branches), np.array(ts),
-                               rejected))
+        notes: list[str] = []
+        finite_start = start[np.isfinite(start)]
+        if (np.isfinite(K) and K != 0 and np.all(finite_start != 0)
+                and form_note == "normalized"):
+            k = K * _monic_ratio(start, bz)
+        else:  # no normalized form (or the gyro factor SR p, lambda_igj = 0):
+            k = monic_gain(m, j, included, finite_start, bz)  # the monic one
+        where = f"modes[{j}]"
+        for i in included:  # identical mode poles: a factor common to A_j, B_j
+            if np.allclose(fig2.modes[i - 1].poles, pole_j, rtol=1e-12, atol=0):
+                warn_case(notes, f"{where}.omega", "equal-frequencies",
+                          f"the poles of mode {j} are those of mode {i}: their "
+                          "factor cancels (cancelled) and stays a zero")
+                break
+        if K == 0 and k == 0:
+            warn_case(notes, where, "not-excited",
+                      f"mode {j} is not forced or not sensed: its step moves no "
+                      f"root (K_{j} = k_{j} = 0, criteria null); its poles are zeros")
+        elif K == 0:
+            warn_case(notes, where, "no-forcing-constant",
+                      f"S_q_{j} = 0 with l_{j} != 0 (omega_z{j} = 0): K_{j} = 0 and "
+                      f"the normalized criterion is undefined (null); the monic "
+                      f"gain k_{j} = {k:.6g}")
+        steps.append(LocusStep(j, tuple(included), K, k, _criterion(K),
+                               _criterion(k), start, bz, common, tuple(branches),
+                               np.array(ts), rejected, tuple(notes)))
         included.append(j)
         prev = np.array([b.end for b in branches if b.end is not None],
                         dtype=complex)

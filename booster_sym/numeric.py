@@ -19,10 +19,11 @@ import numpy as np
 
 from booster_sym.compiled import CompiledFig2, fig2
 from booster_sym.levels import MODELS
-from booster_sym.vehicle import mode_key
+from booster_sym.vehicle import mode_key, vanishes
 
 __all__ = [
     "ModelWarning",
+    "warn_case",
     "ModeValues",
     "Fig2Values",
     "NumericModel",
@@ -34,7 +35,55 @@ __all__ = [
 
 
 class ModelWarning(UserWarning):
-    """A degenerate but legal case met while evaluating a model."""
+    """A degenerate but legal case met while evaluating a model.
+
+    Parameters
+    ----------
+    message : str
+        One line, starting with the field (``"modes[2]: a_bar_2 = 0: ..."``).
+    field : str, optional
+        The vehicle field concerned (``"modes[2]"``, ``"l_n"``).
+    code : str, optional
+        The case (a key of :data:`booster_sym.vehicle.DEGENERATE_CASES`); the
+        command line prints a case once even where the vehicle's validation
+        has named it already (same ``field`` and ``code``).
+    """
+
+    def __init__(self, message: str, field: str = "", code: str = "") -> None:
+        super().__init__(message)
+        self.field = str(field)
+        self.code = str(code)
+
+
+def warn_case(notes: list[str], field: str, code: str, text: str,
+              issue: bool = True, stacklevel: int = 3) -> None:
+    """Record one degenerate case: a note ``"{field}: {text}"`` (and a warning).
+
+    Parameters
+    ----------
+    notes : list of str
+        Appended to (the ``warnings`` list of a document).
+    field : str
+        The vehicle field concerned.
+    code : str
+        The case, a key of :data:`booster_sym.vehicle.DEGENERATE_CASES`.
+    text : str
+        What happened and what the documents give.
+    issue : bool
+        Also issue a :class:`ModelWarning`.
+    stacklevel : int
+        Of the warning.
+
+    Returns
+    -------
+    None
+    """
+    note = f"{field}: {text}"
+    if note in notes:
+        return
+    notes.append(note)
+    if issue:
+        warnings.warn(ModelWarning(note, field, code), stacklevel=stacklevel)
 
 
 @dataclass(frozen=True)
@@ -53,7 +102,10 @@ class ModeValues:
         ``omega_zi^2``, the mode's tail-wags-dog frequency squared, (rad/s)^2;
         ``None`` where ``l_i = 0`` (no tail-wags-dog zero).
     S_q : float
-        ``S_b[delta; q_i]``, the static gain of ``q_i/delta``, m/rad.
+        ``S_b[delta; q_i]``, the static gain of ``q_i/delta``, m/rad; not
+        finite (``inf``, or ``nan`` where the forcing vanishes too) where
+        ``a_bar_i = 0``: a pole at ``p = 0``, no static gain (``null`` in the
+        JSON documents).
     resonance : float or None
         ``omega_i sqrt(a_bar_i)``, rad/s; ``None`` where ``a_bar_i <= 0``
         (thrust-divergent mode).
@@ -79,9 +131,12 @@ class Fig2Values:
     model : str
         The level (or form) evaluated.
     S_theta : float
-        ``S_b[delta; theta'']``, 1/s^2.
+        ``S_b[delta; theta'']``, 1/s^2; exactly 0 where ``l_g m + l_n m_n = 0``
+        (to ``1e-12``: the nozzle angle gives no rigid-body moment).
     omega_z0_sq : float
-        ``omega_z0^2``, the rigid body's tail-wags-dog frequency squared.
+        ``omega_z0^2``, the rigid body's tail-wags-dog frequency squared;
+        ``inf`` where ``I_E = 0`` (no rigid-body tail-wags-dog zero; ``null``
+        in the JSON documents).
     I_E : float
         ``I_E = I_n + l_g l_n m_n``, kg m^2.
     modes : tuple of ModeValues
@@ -292,29 +347,54 @@ class NumericModel:
             raise ValueError("evaluate() uses the numpy backend")
         par = {k: float(v) for k, v in self.parameters(values).items()}
         notes: list[str] = []
+        cases: list[tuple[str, str, str]] = []
+
+        def note(field: str, code: str, text: str) -> None:
+            warn_case(notes, field, code, text, issue=False)
+            cases.append((notes[-1], field, code))
+
+        S_theta, omega_z0_sq = par["S_theta"], par["omega_z0_sq"]
+        l_n, m_n, I_n = (float(values[k]) for k in ("l_n", "m_n", "I_n"))
+        if vanishes((float(values["l_g"]) * float(values["m"]), l_n * m_n)):
+            S_theta = omega_z0_sq = 0.0
+            note("l_n", "no-rigid-moment", "l_g*m + l_n*m_n = 0: S_theta = 0, the "
+                 "nozzle angle gives no rigid-body moment; every K_j is null")
+        elif vanishes((I_n, m_n * l_n * float(values["l_g"]))) or not math.isfinite(
+                omega_z0_sq):
+            omega_z0_sq = math.inf
+            note("l_n", "no-rigid-tail-wags-dog-zero", "I_E = I_n + m_n*l_n*l_g "
+                 "= 0: no rigid-body tail-wags-dog zero (omega_z0_sq null)")
         out_modes = []
         for i in range(1, self.n_modes + 1):
+            field_ = f"modes[{i}]"
             omega = float(values[mode_key("omega", i)])
             zeta = float(values[mode_key("zeta", i)])
-            a_bar, l_i = par[f"a_bar_{i}"], par[f"l_{i}"]
-            scale = abs(values["l_n"] * values[mode_key("phi_g", i)]) + abs(
-                values["I_n"] / values["m_n"] * values[mode_key("lambda_g", i)])
+            a_bar, l_i, S_q = par[f"a_bar_{i}"], par[f"l_{i}"], par[f"S_q_{i}"]
             omega_z_sq: float | None = par[f"omega_z_sq_{i}"]
-            if scale == 0 or abs(l_i) <= 1e-12 * scale:
+            if vanishes((l_n * float(values[mode_key("phi_g", i)]),
+                         -I_n / m_n * float(values[mode_key("lambda_g", i)]))) or (
+                    not math.isfinite(omega_z_sq)):
                 omega_z_sq = None
-                notes.append(f"mode {i}: l_{i} = 0, no tail-wags-dog zero")
+                note(field_, "no-tail-wags-dog-zero",
+                     f"l_{i} = 0, no tail-wags-dog zero (omega_z_sq null)")
             resonance = omega * math.sqrt(a_bar) if a_bar > 0 else None
-            if resonance is None:
-                notes.append(f"mode {i}: a_bar_{i} = {a_bar:.6g} <= 0, "
-                             "thrust makes the mode divergent")
+            if a_bar == 0 or not math.isfinite(S_q):
+                S_q = math.copysign(math.inf, S_q) if not math.isnan(S_q) else S_q
+                note(field_, "no-static-gain",
+                     f"a_bar_{i} = 0: a pole at p = 0; the static gain S_q_{i} and "
+                     f"K_{i} do not exist (null), the mode is divergent")
+            elif resonance is None:
+                note(field_, "thrust-divergent",
+                     f"a_bar_{i} = {a_bar:.6g} <= 0, thrust makes the mode "
+                     "divergent (resonance null)")
             poles = quadratic_roots(2 * zeta * omega, a_bar * omega**2)
-            out_modes.append(ModeValues(i, a_bar, l_i, omega_z_sq,
-                                        par[f"S_q_{i}"], resonance, poles))
+            out_modes.append(ModeValues(i, a_bar, l_i, omega_z_sq, S_q, resonance,
+                                        poles))
         c0, c1, c2 = self.nozzle_denominator(values)
         nozzle = quadratic_roots(c1 / c2, c0 / c2)
-        for msg in notes:
-            warnings.warn(msg, ModelWarning, stacklevel=2)
-        return Fig2Values(model or self.form, par["S_theta"], par["omega_z0_sq"],
+        for msg, field_, code in cases:
+            warnings.warn(ModelWarning(msg, field_, code), stacklevel=2)
+        return Fig2Values(model or self.form, S_theta, omega_z0_sq,
                           par["I_E"], tuple(out_modes), nozzle, tuple(notes))
 
 

@@ -188,7 +188,9 @@ def plot_locus_step(step: LocusStep, ax=None, title: str | None = None):
     ax.axvline(0, color="0.6", lw=0.6)
     ax.set_xlabel("real part (1/s), symmetric-log scale")
     ax.set_ylabel("imaginary part (rad/s)")
-    crit = f"{step.criterion}° criterion (K = {step.K:.4g})"
+    crit = ("no criterion (K does not exist)" if step.criterion is None
+            or step.K is None or not np.isfinite(step.K) else
+            f"{step.criterion}° criterion (K = {step.K:.4g})")
     ax.set_title(_plot_text(title) if title else f"Mode {step.mode} added to "
                  f"{list(step.included) or 'rigid body'}: {crit}", fontsize=10)
     handles, labels = ax.get_legend_handles_labels()

@@ -1,17 +1,117 @@
 """What the command line prints: derivation summaries and vehicle analyses.
 
 Pure functions from engine results to JSON-ready dicts and text tables.
+
+Every JSON document is strict JSON (:func:`strict_json`): a quantity that does
+not exist (a degenerate but legal vehicle: ``a_bar_i = 0``, ``I_E = 0``,
+``l_i = 0``, ...) is ``null``, and the document's ``warnings`` list names it
+(``"modes[2]: a_bar_2 = 0: ..."``); no ``NaN`` or ``Infinity`` is ever
+written. Text from the vehicle file (name, path) is shown with its control
+characters escaped (:func:`booster_sym.latex.printable`).
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from booster_sym.model import BoosterModel
 from booster_sym.numeric import MODELS, Fig2Values
 
 __all__ = ["derive_json", "derive_text", "analyze_json", "analyze_text",
-           "evaluate_vehicle"]
+           "evaluate_vehicle", "strict_json", "finite_or_none", "printable"]
+
+
+def finite_or_none(x: Any) -> float | None:
+    """``float(x)`` where it is a finite number, else None (JSON ``null``).
+
+    Parameters
+    ----------
+    x : float, int or None
+
+    Returns
+    -------
+    float or None
+    """
+    if x is None:
+        return None
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def strict_json(doc: Any, warnings: list[str] | None = None, path: str = "") -> Any:
+    """A copy of ``doc`` with every non-finite float replaced by None.
+
+    The engine's documents name the quantities that do not exist themselves;
+    this is the guarantee behind them: any other ``nan`` or ``inf`` becomes
+    ``null`` too and is named in ``warnings`` (``"steps[0].k: not a finite
+    number (nan): null"``).
+
+    Parameters
+    ----------
+    doc : dict, list or scalar
+        A JSON-ready document (numpy scalars are converted).
+    warnings : list of str, optional
+        Where to name the replaced values (default: ``doc["warnings"]`` if
+        ``doc`` is a dict with such a list, else a new list added there).
+    path : str
+        The location of ``doc`` in the whole document (for the names).
+
+    Returns
+    -------
+    object
+        The strict copy (a dict gets its ``warnings`` list where a value was
+        replaced).
+    """
+    top = warnings is None and isinstance(doc, dict)
+    if top:
+        warnings = list(doc.get("warnings", []))
+    notes = [] if warnings is None else warnings
+
+    def walk(x: Any, where: str) -> Any:
+        if isinstance(x, dict):
+            return {k: walk(v, f"{where}.{k}" if where else str(k))
+                    for k, v in x.items()}
+        if isinstance(x, (list, tuple)):
+            return [walk(v, f"{where}[{i}]") for i, v in enumerate(x)]
+        if isinstance(x, bool) or x is None or isinstance(x, (str, int)):
+            return x
+        if hasattr(x, "item") and not isinstance(x, float):  # numpy scalar
+            x = x.item()
+            if isinstance(x, (bool, int, str)):
+                return x
+        if isinstance(x, complex):
+            return walk([x.real, x.imag], where)
+        x = float(x)
+        if math.isfinite(x):
+            return x
+        note = f"{where}: not a finite number ({x!r}): null"
+        if note not in notes:
+            notes.append(note)
+        return None
+
+    out = walk(doc, path)
+    if top and (notes or "warnings" in doc):
+        out["warnings"] = notes
+    return out
+
+
+def printable(text: Any) -> str:
+    """``text`` with control characters escaped, for a terminal.
+
+    Parameters
+    ----------
+    text : object
+        A name, path or message (``str()`` is taken).
+
+    Returns
+    -------
+    str
+        :func:`booster_sym.latex.printable` of it.
+    """
+    from booster_sym.latex import printable as _printable
+
+    return _printable(str(text))
 
 
 def derive_json(n: int) -> dict:
@@ -94,6 +194,24 @@ def evaluate_vehicle(vehicle, model: str = "simplified") -> Fig2Values:
     return BoosterModel(vehicle, model).fig2()
 
 
+def _bounds(what: str, roots) -> dict:
+    """The error-bound keys of a root set (None where not computed).
+
+    Absolute bounds (1/s), the largest relative bound and the
+    ill-conditioning flag.
+    """
+    b = getattr(roots, "error_bounds", None)
+    if b is None:
+        return {f"{what}_error_bound": None,
+                f"{what}_max_relative_error_bound": None,
+                f"{what}_ill_conditioned": None}
+    rel = roots.relative_error_bounds
+    return {f"{what}_error_bound": [finite_or_none(float(x)) for x in b],
+            f"{what}_max_relative_error_bound": finite_or_none(
+                float(rel.max(initial=0.0))),
+            f"{what}_ill_conditioned": bool(roots.ill_conditioned)}
+
+
 def _pair(z: complex) -> list[float]:
     return [float(z.real), float(z.imag)]
 
@@ -106,6 +224,14 @@ def _as_model(vehicle, level: str) -> BoosterModel:
 
 def _zeros(model: BoosterModel, precision: int | None):
     return model.zeros_mpmath(precision) if precision is not None else model.zero_set()
+
+
+def _notes(f: Fig2Values, steps: list) -> list[str]:
+    """The document's warnings: the Fig. 2 cases, then the locus steps' cases."""
+    out = list(f.warnings)
+    for s in steps:
+        out += [n for n in s.notes if n not in out]
+    return out
 
 
 def analyze_json(vehicle, model: str = "simplified",
@@ -123,22 +249,30 @@ def analyze_json(vehicle, model: str = "simplified",
     Returns
     -------
     dict
+        Strict JSON (:func:`strict_json`): ``null`` where a quantity does not
+        exist, named in ``warnings`` -- ``omega_z0_sq`` where ``I_E = 0``;
+        a mode's ``omega_z_sq`` where ``l_i = 0``, ``S_q`` where
+        ``a_bar_i = 0``, ``resonance`` where ``a_bar_i <= 0``, ``case``
+        where undefined; a step's ``K`` where ``a_bar_j = 0`` or
+        ``S_theta = 0``, ``criterion`` where ``K`` is null or 0,
+        ``criterion_monic`` where ``k`` is null or 0.
     """
     bm = _as_model(vehicle, model)
     f = bm.fig2()
     z = _zeros(bm, precision)
     steps = bm.locus() if bm.n_modes else []
     cases = bm.cases()
-    return {
+    doc = {
         "vehicle": bm.name,
         "level": bm.level,
         "model": bm.level,
         "I_E": f.I_E,
         "S_theta": f.S_theta,
-        "omega_z0_sq": f.omega_z0_sq,
+        "omega_z0_sq": finite_or_none(f.omega_z0_sq),
         "modes": [{"mode": M.i, "a_bar": M.a_bar, "l_i": M.l,
-                   "omega_z_sq": M.omega_z_sq, "S_q": M.S_q,
-                   "resonance": M.resonance,
+                   "omega_z_sq": finite_or_none(M.omega_z_sq),
+                   "S_q": finite_or_none(M.S_q),
+                   "resonance": finite_or_none(M.resonance),
                    "case": c.case, "case_note": c.note,
                    "poles": [_pair(z) for z in M.poles]}
                   for M, c in zip(f.modes, cases, strict=True)],
@@ -147,22 +281,44 @@ def analyze_json(vehicle, model: str = "simplified",
         "zeros": z.pairs(),
         "zeros_method": z.method,
         "zeros_max_residual": float(z.residuals.max(initial=0.0)),
+        **_bounds("zeros", z),
         "zeros_at_infinity": z.infinite,
-        "steps": [{"mode": s.mode, "K": s.K, "criterion": s.criterion,
-                   "k": s.k, "criterion_monic": s.criterion_monic,
+        "steps": [{"mode": s.mode, "K": finite_or_none(s.K),
+                   "criterion": s.criterion,
+                   "k": finite_or_none(s.k), "criterion_monic": s.criterion_monic,
                    "cancelled": [_pair(c) for c in s.common],
                    "zeros": [_pair(c) for c in s.zeros]} for s in steps],
-        "warnings": list(f.warnings),
+        "warnings": _notes(f, steps),
     }
+    return strict_json(doc)
 
 
-def _g(x: float | None) -> str:
-    return "-" if x is None else f"{x:.6g}"
+def _g(x: float | None, fmt: str = ".6g") -> str:
+    """``x`` formatted, or ``-`` where it is None or not finite."""
+    x = finite_or_none(x)
+    return "-" if x is None else format(x, fmt)
+
+
+def _sqrt(x: float | None) -> float | None:
+    """``sqrt(x)`` for a finite ``x > 0``, else None."""
+    x = finite_or_none(x)
+    return math.sqrt(x) if x is not None and x > 0 else None
+
+
+def _where(bm: BoosterModel) -> str:
+    """``name   (path)`` of a model's vehicle, control characters escaped."""
+    path = getattr(bm.vehicle, "path", None)
+    return printable(bm.name) + (f"   ({printable(path)})" if path else "")
 
 
 def analyze_text(vehicle, model: str = "simplified",
                  precision: int | None = None) -> str:
     """The ``analyze`` table of a vehicle (or :class:`BoosterModel`).
+
+    A quantity that does not exist is shown as ``-``; the degenerate cases
+    are not repeated here: they are issued as warnings
+    (:class:`~booster_sym.numeric.ModelWarning`, which the command line
+    prints once each on stderr).
 
     Parameters
     ----------
@@ -175,67 +331,96 @@ def analyze_text(vehicle, model: str = "simplified",
     str
     """
     bm = _as_model(vehicle, model)
-    vehicle = bm.vehicle
     f = bm.fig2()
     zs = _zeros(bm, precision)
     steps = bm.locus() if bm.n_modes else []
-    wz0 = math.sqrt(f.omega_z0_sq) if f.omega_z0_sq > 0 else None
-    lines = [f"Vehicle: {vehicle.name}   ({vehicle.path})",
+    lines = [f"Vehicle: {_where(bm)}",
              f"Model:   {bm.level}", "",
-             f"  S_theta = S_b[delta; theta'']  = {f.S_theta:.6g} 1/s^2",
-             f"  I_E                           = {f.I_E:.6g} kg m^2",
-             f"  omega_z0^2                    = {f.omega_z0_sq:.6g} (rad/s)^2"
-             f"   omega_z0 = {_g(wz0)} rad/s", ""]
+             f"  S_theta = S_b[delta; theta'']  = {_g(f.S_theta)} 1/s^2",
+             f"  I_E                           = {_g(f.I_E)} kg m^2",
+             f"  omega_z0^2                    = {_g(f.omega_z0_sq)} (rad/s)^2"
+             f"   omega_z0 = {_g(_sqrt(f.omega_z0_sq))} rad/s", ""]
     cases = bm.cases()
     head = (f"  {'mode':>4} {'omega':>9} {'a_bar':>10} {'resonance':>10} "
             f"{'omega_z':>9} {'l_i':>10} {'S_q':>11} {'case':>5}")
     lines += [head, "  " + "-" * (len(head) - 2)]
-    for M, m, c in zip(f.modes, vehicle.modes, cases, strict=True):
-        wz = (math.sqrt(M.omega_z_sq) if M.omega_z_sq is not None
-              and M.omega_z_sq > 0 else None)
-        lines.append(f"  {M.i:>4} {m.omega:>9.4g} {M.a_bar:>10.6g} "
-                     f"{_g(M.resonance):>10} {_g(wz):>9} {M.l:>10.4g} "
-                     f"{M.S_q:>11.4g} {c.case or '-':>5}")
+    omega = bm.mode_array("omega")
+    for M, om, c in zip(f.modes, omega, cases, strict=True):
+        lines.append(f"  {M.i:>4} {om:>9.4g} {_g(M.a_bar):>10} "
+                     f"{_g(M.resonance):>10} {_g(_sqrt(M.omega_z_sq)):>9} "
+                     f"{_g(M.l, '.4g'):>10} {_g(M.S_q, '.4g'):>11} "
+                     f"{c.case or '-':>5}")
     lines += ["", "  poles of the booster relating functions (1/s):"]
     for z in f.poles:
         lines.append(f"    {z.real:+.6g} {z.imag:+.6g}j")
     lines.append("  nozzle poles: " + ", ".join(
         f"{z.real:+.5g}{z.imag:+.5g}j" for z in f.nozzle_poles))
+    bound = ("" if zs.error_bounds is None else
+             f", max relative error bound "
+             f"{float(zs.relative_error_bounds.max(initial=0.0)):.1e}")
     lines += ["", f"  zeros of (RF)_b[delta; delta_c''] ({zs.method}, max backward "
-              f"error {zs.residuals.max(initial=0.0):.1e}):"]
+              f"error {zs.residuals.max(initial=0.0):.1e}{bound}):"]
+    if zs.ill_conditioned:
+        lines.append("  note: zeros ill-conditioned (relative error bound > 1e-6)")
     for c in zs.values:
         lines.append(f"    {c.real:+.6g} {c.imag:+.6g}j")
     for s in steps:
         base = list(s.included) or "rigid body"
+        crit = "-" if s.criterion is None else s.criterion
         lines.append(f"  step: mode {s.mode} added to {base}"
-                     f"  K = {s.K:+.4g} ({s.criterion} deg criterion)"
+                     f"  K = {_g(s.K, '+.4g')} ({crit} deg criterion)"
                      + (f", cancelled factor at {s.common[0].real:.4g}"
                         if len(s.common) else ""))
-    if f.warnings:
-        lines += ["", *("  note: " + w for w in f.warnings)]
     return "\n".join(lines)
 
 
 def full_json(vehicle, input: str = "delta", output: str = "delta_c2") -> dict:
-    """``analyze --model full --json``: poles and zeros of the unsimplified A-1."""
+    """``analyze --level full --json``: poles and zeros of the unsimplified A-1.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    input : {"delta", "delta_a"}
+    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}
+
+    Returns
+    -------
+    dict
+        Strict JSON (:func:`strict_json`), with a ``warnings`` list.
+    """
     model = BoosterModel(vehicle, "full", input, output=output)
     z, P = model.zero_set(), model.pole_set()
-    return {"vehicle": vehicle.name, "level": "full", "model": "full", "input": input,
-            "output": output,
-            "poles": P.pairs(), "zeros": z.pairs(), "zeros_method": z.method,
-            "poles_method": P.method,
-            "zeros_max_residual": float(z.residuals.max(initial=0.0)),
-            "poles_max_residual": float(P.residuals.max(initial=0.0))}
+    return strict_json({
+        "vehicle": vehicle.name, "level": "full", "model": "full", "input": input,
+        "output": output,
+        "poles": P.pairs(), "zeros": z.pairs(), "zeros_method": z.method,
+        "poles_method": P.method,
+        "zeros_max_residual": float(z.residuals.max(initial=0.0)),
+        "poles_max_residual": float(P.residuals.max(initial=0.0)),
+        **_bounds("zeros", z), **_bounds("poles", P),
+        "warnings": []})
 
 
 def full_text(vehicle, input: str = "delta", output: str = "delta_c2") -> str:
-    """``analyze --model full``: readable poles and zeros."""
+    """``analyze --level full``: readable poles and zeros.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    input : {"delta", "delta_a"}
+    output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}
+
+    Returns
+    -------
+    str
+    """
     d = full_json(vehicle, input, output)
-    lines = [f"Vehicle: {vehicle.name}   ({vehicle.path})",
+    where = printable(vehicle.name) + f"   ({printable(vehicle.path)})"
+    lines = [f"Vehicle: {where}",
              f"Model:   full A-1 (no simplifying assumption), input {input}", "",
              f"  poles of {output}/{input} (max backward error "
-             f"{d['poles_max_residual']:.1e}):"]
-    lines += [f"    {re:+.6g} {im:+.6g}j" for re, im in d["poles"]]
-    lines += ["", f"  zeros (max backward error {d['zeros_max_residual']:.1e}):"]
-    lines += [f"    {re:+.6g} {im:+.6g}j" for re, im in d["zeros"]]
+             f"{_g(d['poles_max_residual'], '.1e')}):"]
+    lines += [f"    {_g(re, '+.6g')} {_g(im, '+.6g')}j" for re, im in d["poles"]]
+    lines += ["", f"  zeros (max backward error {_g(d['zeros_max_residual'], '.1e')}):"]
+    lines += [f"    {_g(re, '+.6g')} {_g(im, '+.6g')}j" for re, im in d["zeros"]]
     return "\n".join(lines)

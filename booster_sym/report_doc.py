@@ -54,8 +54,17 @@ def _g(x, digits=6) -> str:
     if x is None:
         return "-"
     if isinstance(x, complex):
+        if not (math.isfinite(x.real) and math.isfinite(x.imag)):
+            return "-"
         return f"{x.real:+.{digits}g} {x.imag:+.{digits}g}j"
+    if isinstance(x, float) and not math.isfinite(x):
+        return "-"
     return f"{x:.{digits}g}"
+
+
+def _sqrt(x) -> float | None:
+    """``sqrt(x)`` where it is a real frequency, else None (shown as '-')."""
+    return math.sqrt(x) if x is not None and math.isfinite(x) and x > 0 else None
 
 
 @dataclass
@@ -160,8 +169,8 @@ def section_fig2(model: BoosterModel, ctx: ReportContext) -> list[Block]:
     ap = ctx["approximate"].fig2()
     cases = simplified.cases()
     rows = [["S_theta = S_b[delta; theta''] (1/s^2)", _g(ex.S_theta), _g(ap.S_theta)],
-            ["omega_z0 (rad/s)", _g(math.sqrt(ex.omega_z0_sq)),
-             _g(math.sqrt(ap.omega_z0_sq))],
+            ["omega_z0 (rad/s)", _g(_sqrt(ex.omega_z0_sq)),
+             _g(_sqrt(ap.omega_z0_sq))],
             ["I_E (kg m^2)", _g(ex.I_E), _g(ap.I_E)]]
     for a, b in zip(ex.modes, ap.modes, strict=True):
         i = a.i

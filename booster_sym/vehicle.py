@@ -20,8 +20,8 @@ Every problem with a file raises :class:`VehicleError` (a ``ValueError``)
 whose ``str()`` is one line, ``"{file}: {field}: {message}"``; only the first
 problem is reported, with fields checked in a fixed order:
 
-1. the file can be read, is UTF-8 and is valid TOML (fields ``<file>`` and
-   ``<toml>``);
+1. the file can be read, is UTF-8 (a leading byte-order mark is ignored)
+   and is valid TOML (fields ``<file>`` and ``<toml>``);
 2. top level: unknown keys (with the closest valid key suggested), then
    missing required keys, then ``name`` and ``source``, then the numbers in
    glossary order (``T, m, I, l_g, m_n, l_n, I_n, omega_n, zeta_n, SR_rd``,
@@ -29,13 +29,22 @@ problem is reported, with fields checked in a fixed order:
    float (never a bool or a string, which is never evaluated), finite, and
    satisfy the glossary's sign assumption (``> 0`` or ``>= 0``);
 3. ``modes``: an array of tables; then mode by mode, unknown keys, missing
-   keys and the numbers in the order above.
+   keys and the numbers in the order above;
+4. the numeric domain (:data:`DOMAIN`, :func:`check_domain`; the README's
+   "Numeric domain"): the unit system and dimensionless ratios within which
+   the float64 analyses answer, in :data:`DOMAIN` order.
 
-Degenerate but legal data issue a :class:`VehicleWarning` instead: a mode
-without a tail-wags-dog zero (``l_i = 0``), a mode the integrating gyro does
-not sense (``lambda_ig_i = 0``), a mode destabilized by thrust
-(``a_bar_i <= 0``), a nozzle inertia below ``m_n l_n**2`` and two modes with
-equal frequencies.
+``name`` and ``source`` may hold any text, control characters included; they
+are escaped wherever they are shown (terminal, report, figures) and in every
+message (:class:`VehicleError` is always one printable line).
+
+Degenerate but legal data issue a :class:`VehicleWarning` instead (with a
+``code`` of :data:`DEGENERATE_CASES`): a mode without a tail-wags-dog zero
+(``l_i = 0``), a mode the integrating gyro does not sense (``lambda_ig_i =
+0``), a mode destabilized by thrust (``a_bar_i <= 0``; ``a_bar_i = 0``: no
+static gain), a rigid body without a tail-wags-dog zero (``I_E = 0``) or
+without a moment from the nozzle (``S_theta = 0``), a nozzle inertia below
+``m_n l_n**2`` and two modes with equal frequencies.
 
 Field names in messages are dotted paths with 1-based mode numbers, such as
 ``modes[2].omega``.
@@ -48,6 +57,7 @@ import difflib
 import math
 import os
 import tomllib
+import unicodedata
 import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -65,6 +75,12 @@ __all__ = [
     "mode_key",
     "load_vehicle",
     "vehicle_from_dict",
+    "DomainBound",
+    "DOMAIN",
+    "check_domain",
+    "reference_frequency",
+    "vanishes",
+    "DEGENERATE_CASES",
     "builtin_vehicle",
     "builtin_names",
 ]
@@ -113,19 +129,58 @@ _BOOSTER_KEYS: tuple[str, ...] = tuple(k for k, _ in _BOOSTER_SIGNS)
 _OPTIONAL_KEYS: tuple[str, ...] = ("source",) + AERO_KEYS + ("modes",)
 _TOP_KEYS: tuple[str, ...] = REQUIRED_KEYS + _OPTIONAL_KEYS
 
+DEGENERATE_CASES: dict[str, str] = {
+    "no-tail-wags-dog-zero": "l_i = l_n*phi_g - (I_n/m_n)*lambda_g = 0: the mode's "
+                             "tail-wags-dog zero is at infinity (omega_z_sq null)",
+    "no-rigid-tail-wags-dog-zero": "I_E = I_n + m_n*l_n*l_g = 0: the rigid body's "
+                                   "tail-wags-dog zero is at infinity "
+                                   "(omega_z0_sq null)",
+    "no-rigid-moment": "l_g*m + l_n*m_n = 0: the nozzle angle gives no rigid-body "
+                       "moment (S_theta = 0; every K_j null)",
+    "not-sensed-integrating": "lambda_ig_i = 0: K_i is formed with lambda_rg_i",
+    "thrust-divergent": "a_bar_i <= 0: no resonance (resonance null)",
+    "no-static-gain": "a_bar_i = 0: a pole at p = 0; S_q_i and K_i do not exist "
+                      "(null), the monic gain k_i does",
+    "no-forcing-constant": "S_q_i = 0 (l_i != 0): omega_zi = 0; K_i = 0 and its "
+                           "criterion undefined (null), the monic gain k_i given",
+    "not-excited": "mode i not forced or not sensed: it adds no locus "
+                   "(k_i = 0, criteria null)",
+    "nozzle-inertia": "I_n < m_n*l_n**2",
+    "equal-frequencies": "two modes with equal omega (identical poles: their "
+                         "factor cancels in the locus step)",
+    "export-mismatch": "an exported function's zeros and poles reproduce it only "
+                       "approximately (ill-conditioned zeros)",
+}
+"""The degenerate but legal cases: warning code -> what the documents give.
+
+:class:`VehicleWarning` (at load) and :class:`booster_sym.numeric.ModelWarning`
+(in the analyses) carry these codes; the ``warnings`` lists of the JSON
+documents name the field and the case."""
+
 _BUILTIN_PREFIX = "<built-in:"
 _L_I_RTOL = 1e-12
 _OMEGA_RTOL = 1e-12
 
 
 _LINE_BREAKS = "\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029"
+_BIDI = "\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069"
+
+
+def _is_control(ch: str) -> bool:
+    """A character a terminal must not receive raw (C0, DEL, C1, breaks, bidi)."""
+    return (ch in _LINE_BREAKS or ch in _BIDI
+            or unicodedata.category(ch) in ("Cc", "Cs"))
 
 
 def _one_line(text: str) -> str:
-    """Escape line breaks (as backslash-n etc.) so ``text`` fits on one line."""
+    r"""Escape control characters (``\n``, ``\x1b``, ``\u202e``) onto one line."""
+    text = str(text)
+    if text.isprintable():
+        return text
     return "".join(
-        ch.encode("unicode_escape").decode("ascii") if ch in _LINE_BREAKS else ch
-        for ch in str(text)
+        ch.encode("unicode_escape", "backslashreplace").decode("ascii")
+        if _is_control(ch) else ch
+        for ch in text
     )
 
 
@@ -170,17 +225,23 @@ class VehicleWarning(UserWarning):
         Dotted path of the entry concerned (``"modes[1]"``, ``"I_n"``...).
     message : str
         What is degenerate, in one line.
+    code : str, optional
+        Which degenerate case (one of :data:`DEGENERATE_CASES`); the same
+        ``(field, code)`` names the case in
+        :class:`booster_sym.numeric.ModelWarning`, so that the command line
+        prints each case once.
 
     Notes
     -----
     ``str(w)`` is ``"{file}: {field}: {message}"``.
     """
 
-    def __init__(self, file: str, field: str, message: str) -> None:
-        super().__init__(str(file), str(field), str(message))
+    def __init__(self, file: str, field: str, message: str, code: str = "") -> None:
+        super().__init__(str(file), str(field), str(message), str(code))
         self.file = str(file)
         self.field = str(field)
         self.message = str(message)
+        self.code = str(code)
 
     def __str__(self) -> str:
         """Return ``"{file}: {field}: {message}"`` on one line."""
@@ -486,8 +547,28 @@ def _parse_mode(file: str, i: int, entry: Any) -> Mode:
     return Mode(**numbers)
 
 
-def _warn(file: str, where: str, message: str) -> None:
-    warnings.warn(VehicleWarning(file, where, message), stacklevel=4)
+def _warn(file: str, where: str, message: str, code: str = "") -> None:
+    warnings.warn(VehicleWarning(file, where, message, code), stacklevel=4)
+
+
+def vanishes(terms: Iterable[float]) -> bool:
+    """Whether the sum of ``terms`` is zero to ``1e-12`` of the terms' size.
+
+    The test of the degenerate cases (``l_i = 0``, ``I_E = 0``, ...), shared by
+    the validation and :mod:`booster_sym.numeric`.
+
+    Parameters
+    ----------
+    terms : iterable of float
+
+    Returns
+    -------
+    bool
+        ``|sum| <= 1e-12 * sum(|terms|)`` (True for all-zero terms).
+    """
+    terms = list(terms)
+    scale = sum(abs(t) for t in terms)
+    return math.isfinite(scale) and abs(sum(terms)) <= _L_I_RTOL * scale
 
 
 def _degeneracy_warnings(vehicle: Vehicle, file: str) -> None:
@@ -499,35 +580,51 @@ def _degeneracy_warnings(vehicle: Vehicle, file: str) -> None:
             "I_n",
             f"I_n = {v.I_n!r} is less than m_n*l_n**2 = {v.m_n * v.l_n**2!r}; "
             "I_n is about the gimbal, so it should be at least m_n*l_n**2",
+            "nozzle-inertia",
         )
+    if vanishes((v.l_g * v.m, v.l_n * v.m_n)):
+        _warn(file, "l_n", "the nozzle angle gives no rigid-body moment: "
+              "l_g*m + l_n*m_n = 0, so S_theta = 0 and no K_j exists",
+              "no-rigid-moment")
+    elif vanishes((v.I_n, v.m_n * v.l_n * v.l_g)):
+        _warn(file, "l_n", "no rigid-body tail-wags-dog zero: "
+              "I_E = I_n + m_n*l_n*l_g = 0", "no-rigid-tail-wags-dog-zero")
     for i, mode in enumerate(v.modes, start=1):
         where = f"modes[{i}]"
-        term_n = v.l_n * mode.phi_g
-        term_i = (v.I_n / v.m_n) * mode.lambda_g
-        l_i = term_n - term_i
-        scale = abs(term_n) + abs(term_i)
-        if math.isfinite(scale) and abs(l_i) <= _L_I_RTOL * scale:
+        if vanishes((v.l_n * mode.phi_g, -(v.I_n / v.m_n) * mode.lambda_g)):
             _warn(
                 file,
                 where,
                 f"no tail-wags-dog zero for mode {i}: "
                 f"l_{i} = l_n*phi_g - (I_n/m_n)*lambda_g = 0",
+                "no-tail-wags-dog-zero",
             )
         if mode.lambda_ig == 0.0:
             _warn(
                 file,
                 f"{where}.lambda_ig",
                 f"mode {i} not sensed by the integrating gyro (lambda_ig_{i} = 0)",
+                "not-sensed-integrating",
             )
         a_bar = 1.0 - (v.T / v.m) * (mode.phi_g * mode.lambda_g / mode.omega) / (
             mode.omega
         )
-        if not a_bar > 0.0:
+        if a_bar == 0.0:
+            _warn(
+                file,
+                where,
+                f"thrust destabilizes mode {i} (a_bar <= 0): "
+                f"a_bar_{i} = 1 - T*phi_g*lambda_g/(m*omega**2) = 0, a pole at "
+                f"p = 0: S_q_{i} and K_{i} do not exist",
+                "no-static-gain",
+            )
+        elif not a_bar > 0.0:
             _warn(
                 file,
                 where,
                 f"thrust destabilizes mode {i} (a_bar <= 0): "
                 f"a_bar_{i} = 1 - T*phi_g*lambda_g/(m*omega**2) = {a_bar!r}",
+                "thrust-divergent",
             )
     for j, mode_j in enumerate(v.modes, start=1):
         for i, mode_i in enumerate(v.modes[: j - 1], start=1):
@@ -537,11 +634,205 @@ def _degeneracy_warnings(vehicle: Vehicle, file: str) -> None:
                     f"modes[{j}].omega",
                     f"modes {i} and {j} have equal frequencies "
                     f"(omega = {mode_j.omega!r})",
+                    "equal-frequencies",
                 )
                 break
 
 
-def vehicle_from_dict(data: Mapping[str, Any], file: str) -> Vehicle:
+# --------------------------------------------------------------------------
+# the numeric domain
+
+
+@dataclass(frozen=True)
+class DomainBound:
+    """One bound of the numeric domain (README, "Numeric domain").
+
+    The checked quantity is the monomial ``prod(x_k ** e_k)`` of vehicle
+    numbers (and of the reference frequency ``w``); it is evaluated through
+    logarithms, so it never overflows. The check is skipped where a factor is
+    exactly zero (a legal zero such as ``l_n = 0``, ``SR_rd = 0`` or
+    ``phi_g = 0``).
+
+    Attributes
+    ----------
+    field : str
+        The key named in the error: a booster or aero key, or a mode key
+        (``"omega"``), checked per mode as ``modes[i].omega``.
+    quantity : str
+        The quantity as printed, e.g. ``"I/(m*l_g**2)"``.
+    factors : tuple of (str, int)
+        ``(key, exponent)`` pairs; ``"w"`` is the reference frequency, mode
+        keys are those of the mode checked.
+    lo, hi : float
+        Bounds of the quantity's magnitude (``lo = 0``: no lower bound).
+    reason : str
+        Why the bound exists, in a few words (shown in the error).
+    """
+
+    field: str
+    quantity: str
+    factors: tuple[tuple[str, int], ...]
+    lo: float
+    hi: float
+    reason: str
+
+    @property
+    def per_mode(self) -> bool:
+        """Whether the bound is checked once per mode."""
+        return self.field in MODE_KEYS
+
+
+_SPAN = "roots spread beyond what the float64 zero finder resolves"
+
+#: The numeric domain, in checking order. ``w`` is the reference frequency of
+#: :func:`reference_frequency` (the scale the engine divides ``p`` by).
+DOMAIN: tuple[DomainBound, ...] = (
+    # the unit system: mass, length, frequency (the frequencies below are
+    # bounded relative to w, and w through the mode frequencies and SR_rd)
+    DomainBound("m", "m (kg)", (("m", 1),), 1e-20, 1e20,
+                "the unit of mass: float64 range of the products"),
+    DomainBound("l_g", "l_g (m)", (("l_g", 1),), 1e-4, 1e8,
+                "the unit of length: below it the zero finder loses accuracy"),
+    DomainBound("SR_rd", "SR_rd (s)", (("SR_rd", 1),), 1e-8, 1e4,
+                "the unit of time: float64 range of the products"),
+    DomainBound("omega", "omega (rad/s)", (("omega", 1),), 1e-4, 1e8,
+                "the unit of frequency: float64 range of the products"),
+    DomainBound("omega", "omega/w", (("omega", 1), ("w", -1)), 1e-5, 1e5, _SPAN),
+    DomainBound("SR_rd", "SR_rd*w", (("SR_rd", 1), ("w", 1)), 1e-6, 1e6, _SPAN),
+    # booster and nozzle, dimensionless
+    DomainBound("T", "T/(m*l_g*w**2)", (("T", 1), ("m", -1), ("l_g", -1), ("w", -2)),
+                1e-10, 1e8, _SPAN),
+    DomainBound("I", "I/(m*l_g**2)", (("I", 1), ("m", -1), ("l_g", -2)),
+                1e-6, 1e6, _SPAN),
+    DomainBound("m_n", "m_n/m", (("m_n", 1), ("m", -1)), 1e-12, 1e8, _SPAN),
+    DomainBound("l_n", "|l_n|/l_g", (("l_n", 1), ("l_g", -1)), 0.0, 1e8, _SPAN),
+    DomainBound("I_n", "I_n/(m_n*l_g**2)", (("I_n", 1), ("m_n", -1), ("l_g", -2)),
+                1e-12, 1e8, _SPAN),
+    DomainBound("omega_n", "omega_n/w", (("omega_n", 1), ("w", -1)), 1e-6, 1e6,
+                _SPAN),
+    DomainBound("zeta_n", "zeta_n", (("zeta_n", 1),), 0.0, 1e6, _SPAN),
+    # aerodynamics and trajectory
+    DomainBound("CNa_qS", "|CNa_qS|/T", (("CNa_qS", 1), ("T", -1)), 0.0, 1e6, _SPAN),
+    DomainBound("CD_qS", "|CD_qS|/T", (("CD_qS", 1), ("T", -1)), 0.0, 1e6, _SPAN),
+    DomainBound("l_p", "|l_p|/l_g", (("l_p", 1), ("l_g", -1)), 0.0, 1e6, _SPAN),
+    DomainBound("V", "V/(l_g*w)", (("V", 1), ("l_g", -1), ("w", -1)), 0.0, 1e6,
+                _SPAN),
+    DomainBound("a_x", "|a_x|*m/T", (("a_x", 1), ("m", 1), ("T", -1)), 0.0, 1e6,
+                _SPAN),
+    DomainBound("g_cos_beta", "|g_cos_beta|*m/T",
+                (("g_cos_beta", 1), ("m", 1), ("T", -1)), 0.0, 1e6, _SPAN),
+    # each mode
+    DomainBound("zeta", "zeta", (("zeta", 1),), 0.0, 1e4, _SPAN),
+    DomainBound("phi_g", "|phi_g|", (("phi_g", 1),), 0.0, 1e8, _SPAN),
+    DomainBound("lambda_g", "|lambda_g|*l_g", (("lambda_g", 1), ("l_g", 1)), 0.0, 1e6,
+                _SPAN),
+    DomainBound("lambda_g", "|1 - a_bar| = |T*phi_g*lambda_g/(m*omega**2)|",
+                (("T", 1), ("phi_g", 1), ("lambda_g", 1), ("m", -1), ("omega", -2)),
+                0.0, 1e12, _SPAN),
+    DomainBound("lambda_rg", "|lambda_rg|*l_g", (("lambda_rg", 1), ("l_g", 1)), 0.0,
+                1e6, _SPAN),
+    DomainBound("lambda_ig", "|lambda_ig|*l_g", (("lambda_ig", 1), ("l_g", 1)), 0.0,
+                1e6, _SPAN),
+)
+
+
+def _log10_reference_frequency(vehicle: Vehicle) -> float:
+    """``log10`` of :func:`reference_frequency` (no overflow for any float)."""
+    logs = [math.log10(mode.omega) for mode in vehicle.modes]
+    if vehicle.SR_rd > 0:
+        logs.append(-math.log10(vehicle.SR_rd))
+    return sum(logs) / len(logs) if logs else 0.0
+
+
+def reference_frequency(vehicle: Vehicle) -> float:
+    """The frequency scale ``w`` of the numeric domain, rad/s.
+
+    The geometric mean of the mode frequencies and ``1/SR_rd`` (where
+    ``SR_rd > 0``), 1 rad/s where there is neither: the scale by which the
+    engine makes the Laplace variable dimensionless
+    (:meth:`booster_sym.model.BoosterModel.reference_frequency` computes the
+    same number).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    float
+        ``w`` in rad/s.
+    """
+    return 10.0 ** _log10_reference_frequency(vehicle)
+
+
+def _format_log(log: float) -> str:
+    """``10**log`` as ``%.3g``, or as ``1e+NNN`` beyond the float range."""
+    if abs(log) < 300:
+        return f"{10.0 ** log:.3g}"
+    return f"1e{round(log):+d}"
+
+
+def check_domain(vehicle: Vehicle, file: str | None = None) -> None:
+    """Refuse a vehicle outside the numeric domain (:data:`DOMAIN`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (already checked for types and signs).
+    file : str, optional
+        For the message (default ``vehicle.path``).
+
+    Raises
+    ------
+    VehicleError
+        For the first bound violated, in :data:`DOMAIN` order (a mode bound
+        for mode 1, 2, ... in turn), naming the field (``"T"``,
+        ``"modes[2].omega"``).
+    """
+    file = vehicle.path if file is None else file
+    top = {key: getattr(vehicle, key) for key in _BOOSTER_KEYS}
+    top.update(vehicle.aero)
+    log_w = _log10_reference_frequency(vehicle)
+
+    def check(bound: DomainBound, values: Mapping[str, float], where: str) -> None:
+        log = 0.0
+        for key, power in bound.factors:
+            if key == "w":
+                log += power * log_w
+                continue
+            x = values[key]
+            if x == 0.0:
+                return  # a legal zero: nothing to bound
+            log += power * math.log10(abs(x))
+        if bound.lo > 0 and log < math.log10(bound.lo):
+            side, limit = "below", bound.lo
+        elif log > math.log10(bound.hi):
+            side, limit = "above", bound.hi
+        else:
+            return
+        w_note = (f"; w = {_format_log(log_w)} rad/s, the reference frequency"
+                  if any(key == "w" for key, _ in bound.factors) else "")
+        raise VehicleError(
+            file, where,
+            f"outside the numeric domain: {bound.quantity} = {_format_log(log)} "
+            f"is {side} {limit:.0e} ({bound.reason}){w_note}; see the README, "
+            "'Numeric domain'")
+
+    per_mode = []
+    for mode in vehicle.modes:
+        values = dict(top)
+        values.update({key: getattr(mode, key) for key in MODE_KEYS})
+        per_mode.append(values)
+    for bound in DOMAIN:
+        if not bound.per_mode:
+            check(bound, top, bound.field)
+            continue
+        for i, values in enumerate(per_mode, start=1):
+            check(bound, values, f"modes[{i}].{bound.field}")
+
+
+def vehicle_from_dict(data: Mapping[str, Any], file: str, *,
+                      domain: bool = True) -> Vehicle:
     """Validate a parsed vehicle document and build the :class:`Vehicle`.
 
     Parameters
@@ -551,6 +842,10 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str) -> Vehicle:
     file : str
         Where the data came from; used in messages and stored as
         :attr:`Vehicle.path`.
+    domain : bool, default True
+        Also refuse a vehicle outside the numeric domain (:func:`check_domain`);
+        ``False`` checks keys, types and signs only (the vehicle may then be
+        beyond what the float64 analyses can answer).
 
     Returns
     -------
@@ -604,6 +899,8 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str) -> Vehicle:
     vehicle = Vehicle(
         name=name, modes=modes, aero=aero, source=source, path=file, **booster
     )
+    if domain:
+        check_domain(vehicle, file)
     _degeneracy_warnings(vehicle, file)
     return vehicle
 
@@ -614,6 +911,7 @@ def _loads(text_bytes: bytes, file: str) -> dict[str, Any]:
         text = text_bytes.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise VehicleError(file, "<toml>", f"file is not valid UTF-8: {exc}") from None
+    text = text.removeprefix("\ufeff")  # a UTF-8 byte-order mark, as editors write
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

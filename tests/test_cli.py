@@ -184,3 +184,90 @@ def test_piped_into_head_is_quiet():
     res = subprocess.run(["bash", "-c", "set -o pipefail; " + cmd],
                          capture_output=True, text=True)
     assert res.stdout.strip() == "{" and "error" not in res.stderr
+
+
+def _example_text(**changes):
+    from importlib import resources
+
+    text = (resources.files("booster_sym") / "data/vehicles/example.toml").read_text()
+    for old, new in changes.items():
+        text = text.replace(old, new, 1)
+    return text
+
+
+def test_bom_vehicle_file(tmp_path, capsys):
+    f = tmp_path / "bom.toml"
+    f.write_bytes(b"\xef\xbb\xbf" + _example_text().encode())
+    code, out, err = run(capsys, "analyze", str(f), "--json")
+    assert code == 0 and err == ""
+    assert json.loads(out)["vehicle"] == "example"
+
+
+CONTROL = "\x1b[31m\x07\u202e\x9b"
+RAW = "\x1b\x07\u202e\x9b\n\u2028"  # the control characters in it (and a newline)
+
+
+def test_control_characters_escaped_for_the_terminal(tmp_path, capsys):
+    """Control characters in the name reach neither stdout nor stderr raw; the
+    JSON keeps the name exactly (escaped by JSON itself)."""
+    name = f"red{CONTROL}\nname"
+    f = tmp_path / "ctl.toml"
+    f.write_text(_example_text(**{'name = "example"': f"name = {json.dumps(name)}"}),
+                 encoding="utf-8")
+    for argv in (["analyze", str(f)], ["analyze", str(f), "--level", "full"],
+                 ["compare", str(f)]):
+        code, out, err = run(capsys, *argv)
+        assert code == 0
+        first = out.splitlines()[0]
+        assert all(c not in first + err for c in RAW), argv
+        assert "red\\x1b[31m\\x07\\u202e\\x9b name" in out.splitlines()[0]
+    code, out, _ = run(capsys, "analyze", str(f), "--json")
+    assert json.loads(out)["vehicle"] == name
+    assert all(c not in out for c in RAW[:-2])
+
+
+def test_control_characters_in_the_path_stay_on_one_line(tmp_path, capsys):
+    f = tmp_path / f"no{CONTROL}\nfile.toml"
+    code, out, err = run(capsys, "analyze", str(f))
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1
+    assert all(c not in err.strip() for c in RAW)
+
+
+def test_each_warning_printed_once(tmp_path, capsys):
+    """A degenerate case named by the validation and again by the analyses is
+    printed once; the text output does not repeat it."""
+    text = _example_text(**{"lambda_g = -0.34": "lambda_g = 1.728",  # l_2 = 0
+                            "lambda_ig = -0.15": "lambda_ig = 0.0"})
+    f = tmp_path / "two.toml"
+    f.write_text(text)
+    for argv in (["analyze", str(f)], ["analyze", str(f), "--json"],
+                 ["report", str(f), "--no-pdf", "--out", str(tmp_path / "r")],
+                 ["export", str(f), "--format", "json", "--out",
+                  str(tmp_path / "e.json")]):
+        code, out, err = run(capsys, *argv)
+        assert code == 0
+        lines = err.strip().splitlines()
+        assert len(lines) == len(set(lines)) == 2, (argv, lines)
+        assert any("modes[2]: no tail-wags-dog zero" in x for x in lines)
+        assert any("modes[1].lambda_ig" in x for x in lines)
+        assert "note:" not in out
+
+
+def test_a_float64_failure_is_one_line_not_a_traceback(monkeypatch, capsys):
+    from booster_sym.model import BoosterModel
+
+    def boom(self, warn=True):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(BoosterModel, "fig2", boom)
+    code, out, err = run(capsys, "analyze", "--json")
+    assert code == 1 and out == ""
+    assert len(err.strip().splitlines()) == 1
+    assert "float64 route failed" in err and "<built-in:example>" in err
+
+
+def test_compare_plot_with_an_unknown_suffix_is_one_line(capsys, tmp_path):
+    code, out, err = run(capsys, "compare", "--plot", str(tmp_path / "cmp.xyz"))
+    assert code == 2 and err.count("\n") == 1 and "--plot" in err and ".xyz" in err
+    assert not (tmp_path / "cmp.xyz").exists()

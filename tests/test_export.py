@@ -611,3 +611,47 @@ def test_approx_form_differs(tmp_path):
     data = load_export(write_export(BoosterModel(EXAMPLE, "approximate"), "json",
                                     Path(tmp_path) / "b.json"))
     assert data.form == "approx" and data.models["RF_delta_c2"] == approx
+
+
+DEGENERATE_EXPORTS = {
+    "l_n=0, all slopes 0": lambda v: v.replace(l_n=0.0).with_modes(
+        [type(m)(m.omega, m.zeta, m.phi_g, 0.0, 0.0, 0.0) for m in v.modes]),
+    "a_bar_1 = 0": lambda v: v.replace(T=1e6, m=1e5).with_modes(
+        [type(v.modes[0])(10.0, 0.005, 1.0, 10.0, -0.15, -0.15), *v.modes[1:]]),
+    "S_q_1 = 0": lambda v: v.replace(l_n=0.0).with_modes(
+        [type(m)(m.omega, m.zeta, 0.0, m.lambda_g, m.lambda_rg, m.lambda_ig)
+         for m in v.modes]),
+}
+
+
+@pytest.mark.parametrize("label", list(DEGENERATE_EXPORTS))
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_degenerate_vehicles_export_and_read_back(tmp_path, label, fmt):
+    """Every format writes the degenerate vehicles of issue 9 (no "inconsistent
+    gain"), the JSON strictly, and reads back to the same models."""
+    from test_strict_json import closed_form
+
+    v = DEGENERATE_EXPORTS[label](EXAMPLE)
+    model = BoosterModel(v)
+    truth = closed_form(v.values())
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ModelWarning)
+        path = write_export(model, fmt, tmp_path / f"x.{fmt}")
+        ours = relating_models(model)
+    if fmt == "json":
+        def bad(token):
+            raise ValueError(token)
+
+        doc = json.loads(path.read_text(), parse_constant=bad)
+        named = any(w.startswith("modes[1]: ") for w in doc["warnings"])
+        assert named == (label != "S_q_1 = 0")  # l_1 = 0, a_bar_1 = 0: named
+    back = load_export(path).models
+    assert list(back) == list(ours)
+    for key, zpk in ours.items():
+        assert worst_relative(back[key].zeros, zpk.zeros) <= 1e-15
+        assert worst_relative(back[key].poles, zpk.poles) <= 1e-15
+        assert back[key].gain == zpk.gain
+        # the model is the relating function (a closed form, unnormalized)
+        if key in truth:
+            for pv in probe_points(v.values()):
+                assert relerr(zpk(pv), truth[key](pv)) <= RTOL, (key, pv)

@@ -787,18 +787,27 @@ def expected_values(data: dict[str, Any]) -> dict[str, float]:
 @settings(max_examples=200, suppress_health_check=[HealthCheck.too_slow])
 @given(vehicle_dicts())
 def test_random_valid_dicts_round_trip(data: dict[str, Any]) -> None:
+    """Keys, types and signs valid: the vehicle round-trips (``domain=False``);
+    with the numeric domain it is the same vehicle or one domain error."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", VehicleWarning)
-        v = vehicle_from_dict(data, "random.toml")
+        v = vehicle_from_dict(data, "random.toml", domain=False)
         assert v.values() == expected_values(data)
         assert v.n_modes == len(data.get("modes", []))
         assert v.name == data["name"]
         assert v.source == data.get("source", "")
         assert v.path == "random.toml"
-        assert vehicle_from_dict(v.to_dict(), "random.toml") == v
+        assert vehicle_from_dict(v.to_dict(), "random.toml", domain=False) == v
         # and through TOML text
         parsed = tomllib.loads(to_toml(data))
-        assert vehicle_from_dict(parsed, "random.toml") == v
+        assert vehicle_from_dict(parsed, "random.toml", domain=False) == v
+        try:
+            assert vehicle_from_dict(data, "random.toml") == v
+        except VehicleError as err:
+            assert "outside the numeric domain" in err.message
+            assert err.field.split(".")[-1] in set(BOOSTER_KEYS) | set(
+                AERO_KEYS) | set(MODE_KEYS)
+            assert len(str(err).splitlines()) == 1
 
 
 @settings(max_examples=100)
@@ -827,3 +836,83 @@ def test_mode_dataclass() -> None:
     }
     with pytest.raises(AttributeError):
         mode.omega = 1.0  # type: ignore[misc]
+
+
+# --------------------------------------------------------------------------
+# byte-order mark, control characters, the numeric domain at load
+
+
+def test_utf8_bom_is_ignored(tmp_path: Path) -> None:
+    text = to_toml(base_dict())
+    plain = load_vehicle(write(tmp_path, text, "plain.toml"))
+    bom = load_vehicle(write(tmp_path, b"\xef\xbb\xbf" + text.encode(), "bom.toml"))
+    assert bom.values() == plain.values() and bom.name == plain.name
+    # a BOM before a syntax error: still the TOML error, not "at line 1, column 1"
+    path = write(tmp_path, b"\xef\xbb\xbfname = 'x'\nT = [\n", "bad.toml")
+    err = load_error(path)
+    assert_error(err, path, "<toml>")
+    assert "line 1, column 1" not in err.message
+
+
+def test_only_one_bom_is_ignored(tmp_path: Path) -> None:
+    path = write(tmp_path, b"\xef\xbb\xbf\xef\xbb\xbf" + to_toml(base_dict()).encode())
+    assert_error(load_error(path), path, "<toml>")
+
+
+@pytest.mark.parametrize("char", ["\x1b", "\x07", "\x00", "\x7f", "\x9b", "\u202e",
+                                  "\n", "\u2028"])
+def test_control_characters_in_names_load_and_stay_in_the_data(
+        tmp_path: Path, char: str) -> None:
+    """Control characters in name/source are legal data (escaped for display,
+    not refused): the vehicle keeps them; messages escape them."""
+    data = base_dict()
+    data["name"] = f"bad{char}name"
+    data["source"] = f"line one{char}line two"
+    v = load_vehicle(write_dict(tmp_path, data))
+    assert v.name == data["name"] and v.source == data["source"]
+    err = VehicleError(f"dir{char}/v.toml", "T", f"x{char}y")
+    text = str(err)
+    assert len(text.splitlines()) == 1 and char not in text
+    assert text.isprintable()
+
+
+def test_domain_error_is_one_line_naming_the_field(tmp_path: Path) -> None:
+    data = base_dict()
+    data["modes"][1]["zeta"] = 1e5  # zeta <= 1e4
+    path = write_dict(tmp_path, data)
+    err = load_error(path)
+    assert_error(err, path, "modes[2].zeta")
+    assert "outside the numeric domain" in err.message and "1e+04" in err.message
+
+
+def test_domain_can_be_skipped_explicitly() -> None:
+    data = base_dict()
+    data["T"] = 1e300
+    with pytest.raises(VehicleError, match="numeric domain"):
+        vehicle_from_dict(data, "x.toml")
+    assert vehicle_from_dict(data, "x.toml", domain=False).T == 1e300
+
+
+def test_warnings_carry_their_case(tmp_path: Path) -> None:
+    data = base_dict()
+    data.update(T=100.0, m=100.0)
+    data["modes"][1].update(omega=2.0, phi_g=2.0, lambda_g=2.0)  # a_bar_2 = 0
+    data["modes"][0]["lambda_ig"] = 0.0
+    with pytest.warns(VehicleWarning) as record:
+        load_vehicle(write_dict(tmp_path, data))
+    cases = {(w.message.field, w.message.code) for w in record
+             if isinstance(w.message, VehicleWarning)}
+    assert ("modes[2]", "no-static-gain") in cases
+    assert ("modes[1].lambda_ig", "not-sensed-integrating") in cases
+    assert all(code in vehicle.DEGENERATE_CASES for _, code in cases)
+
+
+def test_rigid_body_degenerate_cases_warn(tmp_path: Path) -> None:
+    data = base_dict()
+    data.update(I_n=256.0, m_n=512.0, l_g=8.0, l_n=-0.0625)  # I_E = 0
+    w = load_warning(tmp_path, data, "no rigid-body tail-wags-dog zero")
+    assert w.field == "l_n" and w.code == "no-rigid-tail-wags-dog-zero"
+    data = base_dict()
+    data.update(m=4500.0, l_g=1.0, m_n=450.0, l_n=-10.0, I=3.28e4, I_n=4.5e4)
+    w = load_warning(tmp_path, data, "no rigid-body moment")
+    assert w.field == "l_n" and w.code == "no-rigid-moment"

@@ -1,10 +1,14 @@
 """Export files: JSON, MATLAB and standalone Python modules, and reading them back.
 
 ``json``
-    One JSON document: ``format``, ``version``, ``target``, ``vehicle``,
-    ``form``, ``variable`` (``"p"``), ``units`` and ``functions``; each function
-    has ``input``, ``output``, ``units``, ``description``, ``zeros`` and
-    ``poles`` as ``[re, im]`` pairs, ``gain`` and ``relative_degree``.
+    One strict JSON document (no ``NaN``/``Infinity``): ``format``,
+    ``version``, ``target``, ``vehicle``, ``form``, ``variable`` (``"p"``),
+    ``units``, ``functions`` and ``warnings`` (the degenerate cases of the
+    vehicle, ``"modes[2]: l_2 = 0, ..."``, and any function its zeros and
+    poles reproduce only approximately); each function has ``input``,
+    ``output``, ``units``, ``description``, ``zeros`` and ``poles`` as
+    ``[re, im]`` pairs, ``gain`` and ``relative_degree``: every number
+    finite.
 ``mat``
     A MATLAB 5 file (:func:`scipy.io.savemat`) with, per function ``NAME``,
     complex column vectors ``NAME_z`` and ``NAME_p`` and the scalar ``NAME_k``
@@ -29,6 +33,7 @@ from __future__ import annotations
 
 import ast
 import json
+import math
 import os
 import textwrap
 from collections.abc import Callable, Mapping
@@ -89,20 +94,33 @@ def export_document(model: Any, form: str | None = None, target: str = "json",
     Returns
     -------
     dict
-        Only strings, finite floats, ints, lists and dicts: valid JSON and a
-        valid Python literal.
+        Only strings, finite floats, ints, lists and dicts: valid strict JSON
+        and a valid Python literal.
+
+    Raises
+    ------
+    ValueError
+        If a given ``models`` entry has a non-finite root or gain.
     """
     model = _model(model, form, "export_document")
-    models = relating_models(model) if models is None else models
+    notes: list[str] = []
+    models = relating_models(model, notes=notes) if models is None else models
     functions: dict[str, Any] = {}
     for key, zpk in models.items():
         inp, outp, units, description = signals(key)
         functions[key] = {"input": inp, "output": outp, "units": units,
                           "description": description, **zpk.to_dict(),
                           "relative_degree": zpk.relative_degree}
+    notes = list(model.fig2(warn=False).warnings) + notes
+    for key, f in functions.items():
+        bad = [x for pair in f["zeros"] + f["poles"] for x in pair
+               if not math.isfinite(x)] + [f["gain"]] * (not math.isfinite(f["gain"]))
+        if bad:  # a ZPK of the caller's with a non-finite root or gain
+            raise ValueError(f"export_document: {key} has a non-finite root or "
+                             "gain; a file cannot hold it")
     return {"format": FORMAT_NAME, "version": _VERSION, "target": target,
             "vehicle": str(model.name), "form": model.form, "variable": "p",
-            "units": _UNITS, "functions": functions}
+            "units": _UNITS, "functions": functions, "warnings": notes}
 
 
 _PY_TEMPLATE = '''"""booster-sym export: Fig. 2 relating functions of vehicle {vehicle}.

@@ -26,10 +26,10 @@ from typing import Any
 
 from booster_sym.export.zpk import ZPK, conjugate_closed, evaluation_point
 from booster_sym.levels import FORMS, MODELS
-from booster_sym.numeric import quadratic_roots
+from booster_sym.numeric import quadratic_roots, warn_case
 
 __all__ = ["relating_models", "as_model", "signals", "check_form", "FORMS",
-           "FUNCTION_SIGNALS"]
+           "FUNCTION_SIGNALS", "MISMATCH_RTOL"]
 
 _LEVEL_OF_FORM = {form: level for level, form in MODELS.items()}
 
@@ -153,15 +153,34 @@ def as_model(source: Any, form: str | None = None, *, what: str = "relating_mode
     return model
 
 
+MISMATCH_RTOL = 1e-6
+"""A fitted model that differs from the relating function by more than this
+(relative, at the test point) is written with a warning naming the function."""
+
+
 def _fit(name: str, zs: Iterable[complex], ps: Iterable[complex],
-         f: Callable[[complex], complex], scale: float) -> ZPK:
-    """The ZPK with these roots whose value at a test point equals ``f``."""
+         f: Callable[[complex], complex], scale: float,
+         notes: list[str] | None = None) -> ZPK:
+    """The ZPK with these roots whose value at a test point equals ``f``.
+
+    The gain is the real part of ``f(p_t)/prod(p_t - z)/prod(p_t - p)``; where
+    its imaginary part is more than :data:`MISMATCH_RTOL` of it (the roots
+    reproduce ``f`` only approximately: ill-conditioned zeros), a note naming
+    the function and the mismatch is added to ``notes`` and issued as a
+    :class:`~booster_sym.numeric.ModelWarning`.
+    """
     zs, ps = conjugate_closed(zs), conjugate_closed(ps)
     pt = evaluation_point(zs + ps, scale)
     unit = ZPK(zs, ps, 1.0)(pt)
     k = complex(f(pt)) / unit
-    if not (math.isfinite(k.real) and abs(k.imag) <= 1e-6 * abs(k)):
-        raise ArithmeticError(f"{name}: inconsistent gain {k!r} at p = {pt!r}")
+    if not (math.isfinite(k.real) and math.isfinite(k.imag)):
+        raise ArithmeticError(f"{name}: no finite gain ({k!r}) at p = {pt!r}")
+    mismatch = abs(k.imag) / abs(k) if k != 0 else 0.0
+    if mismatch > MISMATCH_RTOL:
+        warn_case([] if notes is None else notes, name, "export-mismatch",
+                  f"the zeros and poles reproduce the relating function to "
+                  f"{mismatch:.1e} relative at p = {pt:.6g} (ill-conditioned "
+                  "zeros); the gain is the real part of the fit", stacklevel=4)
     return ZPK(zs, ps, k.real, name)
 
 
@@ -172,7 +191,8 @@ def _z_pair(omega_z_sq: float | None) -> tuple[complex, ...]:
     return tuple(quadratic_roots(0.0, float(omega_z_sq)))
 
 
-def relating_models(model: Any, form: str | None = None) -> dict[str, ZPK]:
+def relating_models(model: Any, form: str | None = None,
+                    notes: list[str] | None = None) -> dict[str, ZPK]:
     """The Fig. 2 relating functions of a vehicle as :class:`ZPK` models.
 
     Parameters
@@ -185,6 +205,9 @@ def relating_models(model: Any, form: str | None = None) -> dict[str, ZPK]:
     form : {"exact", "approx"}, optional
         Only with a vehicle or mapping: the Fig. 2 form (default
         ``"exact"``). With a model it must be omitted or equal ``model.form``.
+    notes : list of str, optional
+        Receives a note per function whose zeros and poles reproduce it only
+        approximately (more than :data:`MISMATCH_RTOL` at the test point).
 
     Returns
     -------
@@ -218,13 +241,13 @@ def relating_models(model: Any, form: str | None = None) -> dict[str, ZPK]:
 
     out: dict[str, ZPK] = {}
     out["RF_theta_bar"] = _fit("RF_theta_bar", _z_pair(fig2.omega_z0_sq),
-                               (0j, 0j), sym("RF_theta_bar"), w_ref)
+                               (0j, 0j), sym("RF_theta_bar"), w_ref, notes)
     for M in fig2.modes:
         name = f"RF_q_{M.i}"
         out[name] = _fit(name, _z_pair(M.omega_z_sq), M.poles, sym(name),
-                         float(omega[M.i - 1]))
+                         float(omega[M.i - 1]), notes)
     out["PF_n"] = _fit("PF_n", (), fig2.nozzle_poles, sym("PF_n"),
-                       float(model.constant("omega_n")))
+                       float(model.constant("omega_n")), notes)
     out["RF_delta_c2"] = _fit("RF_delta_c2", model.zero_set().values, fig2.poles,
-                              sym("RF_delta_c2"), w_ref)
+                              sym("RF_delta_c2"), w_ref, notes)
     return out
