@@ -160,10 +160,11 @@ def _emit(text: str) -> None:
 
 
 def _derive(args: argparse.Namespace) -> int:
+    from booster_sym.levels import MAX_MODES
     from booster_sym.report import derive_json, derive_text
 
-    if args.modes < 0 or args.modes > 60:
-        raise _InputError("--modes", "must be between 0 and 60")
+    if not 0 <= args.modes <= MAX_MODES:
+        raise _InputError("--modes", f"must be between 0 and {MAX_MODES}")
     status = EXIT_OK
     check = None
     if args.check:
@@ -334,9 +335,10 @@ def _report(args: argparse.Namespace) -> int:
 
 def _latex(args: argparse.Namespace) -> int:
     from booster_sym.latex import compile_pdf, write_latex
+    from booster_sym.levels import MAX_MODES
 
-    if not 1 <= args.modes <= 20:
-        raise _InputError("--modes", "must be between 1 and 20")
+    if not 0 <= args.modes <= MAX_MODES:
+        raise _InputError("--modes", f"must be between 0 and {MAX_MODES}")
     tex = write_latex(args.modes, args.out)
     print(tex)
     if not args.no_pdf:

@@ -14,7 +14,12 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 __all__ = ["LEVELS", "MODELS", "FORMS", "INPUTS", "OUTPUTS", "ALL_ASSUMPTIONS",
-           "check_assumptions"]
+           "MAX_MODES", "check_assumptions"]
+
+MAX_MODES = 60
+"""The one limit on the number of bending modes of every command and vehicle
+file (a 60-mode analyze takes about 10 s; the time grows about as n^4).
+The Python API (batches included) has no such limit."""
 
 LEVELS = ("simplified", "approximate", "full")
 """The model levels, in order of fidelity."""

@@ -37,6 +37,7 @@ import numpy as np
 
 from booster_sym._assign import linear_assignment
 from booster_sym.numeric import quadratic_roots, warn_case
+from booster_sym.progress import progress
 from booster_sym.roots import INFINITE, Model, as_model, zeros
 
 __all__ = ["Branch", "LocusStep", "successive_locus", "open_loop_zeros",
@@ -372,6 +373,7 @@ def successive_locus(model: Model, order: Sequence[int] | None = None,
     included: list[int] = []
     prev = zeros(m, [], {}).values  # rigid body: -1/SR, +-j omega_z0
     steps = []
+    bar = progress(len(order), f"successive locus, {n} modes")
     for j in order:
         pole_j = np.array(fig2.modes[j - 1].poles, dtype=complex)
         start = np.concatenate([prev, pole_j])
@@ -454,4 +456,6 @@ def successive_locus(model: Model, order: Sequence[int] | None = None,
         included.append(j)
         prev = np.array([b.end for b in branches if b.end is not None],
                         dtype=complex)
+        bar.update()
+    bar.close()
     return steps

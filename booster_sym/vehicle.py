@@ -892,6 +892,15 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str, *,
             "modes",
             f"must be an array of tables ([[modes]]), got {_describe(raw_modes)}",
         )
+    from booster_sym.levels import MAX_MODES
+
+    if len(raw_modes) > MAX_MODES:
+        raise VehicleError(
+            file,
+            "modes",
+            f"{len(raw_modes)} modes: at most {MAX_MODES} (the limit of every "
+            "command; the Python API has none)",
+        )
     modes = tuple(
         _parse_mode(file, i, entry) for i, entry in enumerate(raw_modes, start=1)
     )

@@ -160,7 +160,10 @@ def test_latex_cli(tmp_path, capsys):
     assert code == 0
     tex = (tmp_path / "booster_sym_n1.tex").read_text()
     assert "\\begin{document}" in tex and "A1-1" in tex
-    code, out, err = run(capsys, "latex", "--modes", "0", "--out", str(tmp_path))
+    code, out, err = run(capsys, "latex", "--modes", "0", "--out", str(tmp_path),
+                         "--no-pdf")
+    assert code == 0 and (tmp_path / "booster_sym_n0.tex").exists()  # rigid
+    code, out, err = run(capsys, "latex", "--modes", "-1", "--out", str(tmp_path))
     assert code == 2 and "--modes" in err
 
 
@@ -271,3 +274,28 @@ def test_compare_plot_with_an_unknown_suffix_is_one_line(capsys, tmp_path):
     code, out, err = run(capsys, "compare", "--plot", str(tmp_path / "cmp.xyz"))
     assert code == 2 and err.count("\n") == 1 and "--plot" in err and ".xyz" in err
     assert not (tmp_path / "cmp.xyz").exists()
+
+
+@pytest.mark.parametrize("command", ["derive", "latex"])
+def test_one_mode_limit_for_every_command(capsys, tmp_path, command):
+    from booster_sym.levels import MAX_MODES
+
+    extra = ["--out", str(tmp_path), "--no-pdf"] if command == "latex" else []
+    code, _, err = run(capsys, command, "--modes", str(MAX_MODES + 1), *extra)
+    assert code == 2 and f"between 0 and {MAX_MODES}" in err
+
+
+def test_vehicle_files_share_the_mode_limit(capsys, tmp_path):
+    from booster_sym.levels import MAX_MODES
+
+    mode = ("[[modes]]\nomega = 20.0\nzeta = 0.01\nphi_g = 1.0\nlambda_g = -0.2\n"
+            "lambda_rg = -0.1\nlambda_ig = -0.1\n")
+    from importlib import resources
+
+    example = resources.files("booster_sym") / "data/vehicles/example.toml"
+    text = example.read_text().split("[[modes]]")[0] + mode * (MAX_MODES + 1)
+    path = tmp_path / "many.toml"
+    path.write_text(text)
+    code, _, err = run(capsys, "analyze", str(path))
+    assert code == 2 and "modes" in err and str(MAX_MODES) in err
+    assert err.count("\n") == 1
