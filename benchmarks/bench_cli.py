@@ -135,19 +135,13 @@ def run_targets(repeat: int = 5) -> list[dict]:
 
 def zeros_error(values: dict) -> float:
     """Max relative error of the engine's zeros against the 60-digit reference."""
+    from bench_zeros import worst
     from reference_zeros import reference_zeros
 
     from booster_sym.model import BoosterModel
 
-    ours = list(BoosterModel.from_values(values).zeros())
     ref = [complex(z) for z in reference_zeros(values, dps=60)]
-    if len(ours) != len(ref):
-        return float("inf")
-    worst = 0.0
-    for r in ref:
-        k = int(np.argmin([abs(o - r) for o in ours]))
-        worst = max(worst, abs(ours.pop(k) - r) / abs(r))
-    return worst
+    return worst(BoosterModel.from_values(values).zeros(), ref)
 
 
 def main() -> int:

@@ -37,6 +37,8 @@ from booster_sym.roots import zeros, zeros_companion, zeros_mpmath  # noqa: E402
 
 
 def worst(ours, ref) -> float:
+    """Max relative error of ``ours`` against ``ref``, root by root (nan: a
+    different number of roots)."""
     ours = list(np.asarray(ours, dtype=complex))
     if len(ours) != len(ref):
         return float("nan")
