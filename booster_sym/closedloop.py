@@ -54,7 +54,7 @@ import numpy as np
 
 from booster_sym.levels import ALL_ASSUMPTIONS
 from booster_sym.model import AERO_KEYS, BoosterModel
-from booster_sym.roots import Model, as_model, matrix_polynomial_roots, rosenbrock_raw
+from booster_sym.roots import Model, as_model, matrix_polynomial_roots
 
 __all__ = ["Compensator", "NyquistCount", "closed_loop_poles", "open_loop",
            "open_loop_poles", "margins", "nyquist", "second_order_low_pass"]
@@ -153,16 +153,6 @@ def _loop_model(model: Model, form: str | None) -> BoosterModel:
                          "delta -> delta_c'' transfer: input 'delta', output "
                          f"'delta_c2' (got input {m.input!r}, output {m.output!r})")
     return m
-
-
-def _booster_rows(m: BoosterModel) -> np.ndarray:
-    """Rosenbrock coefficients of delta -> delta_c'' at the model's level."""
-    if m.level == "full":
-        from booster_sym.fullmodel import full_model
-
-        return full_model(m.n_modes, "delta", m.assumptions).system_matrix(
-            m.values())
-    return rosenbrock_raw(m)
 
 
 def _poly_roots(coeffs: Sequence[float]) -> np.ndarray:
@@ -270,7 +260,7 @@ def closed_loop_poles(model: Model, S_oc: float,
     """
     m = _loop_model(model, form)
     c2 = c2 or Compensator()
-    R = _booster_rows(m)  # rows: booster equations, output row
+    R = m.rosenbrock_coefficients()         # rows: booster equations, output
     N = R.shape[1]                          # columns: states, last the input delta
     size = N + 2                            # + delta_c, + y (= delta_c'')
     M = np.zeros((3, size, size))

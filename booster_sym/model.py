@@ -831,6 +831,17 @@ class BoosterModel:
         R = self._rosenbrock_coefficients
         return R[0] + p * R[1] + p * p * R[2]
 
+    def rosenbrock_coefficients(self) -> np.ndarray:
+        """The coefficients ``R0, R1, R2`` of :meth:`rosenbrock`, constant first.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(3, N, N)``: ``R(p) = R0 + R1 p + R2 p^2``; last row the
+            output, last column the input (read-only, shared).
+        """
+        return self._rosenbrock_coefficients
+
     @cached_property
     def _rosenbrock_coefficients(self) -> np.ndarray:
         self._single_only("rosenbrock()")
