@@ -8,7 +8,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["atomic_write", "atomic_write_text"]
+__all__ = ["atomic_write", "atomic_write_table", "atomic_write_text", "have_pyarrow"]
 
 
 def _umask() -> int:
@@ -115,3 +115,66 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
         As :func:`atomic_write`, naming ``path``.
     """
     return atomic_write(path, lambda tmp: Path(tmp).write_text(text, "utf-8"))
+
+
+def have_pyarrow() -> bool:
+    """Whether pyarrow is importable (Parquet output).
+
+    Returns
+    -------
+    bool
+    """
+    import importlib.util
+
+    return importlib.util.find_spec("pyarrow") is not None
+
+
+def atomic_write_table(stem: str | os.PathLike, columns: dict,
+                       parquet: bool | None = None) -> Path:
+    """Write named columns as ``stem.parquet`` (pyarrow) or ``stem.csv``, atomically.
+
+    Parameters
+    ----------
+    stem : str or os.PathLike
+        The path without its suffix.
+    columns : dict of str to array_like
+        Equal-length columns (numbers or booleans; ``nan`` is an empty CSV
+        cell and a Parquet null).
+    parquet : bool, optional
+        Default: where pyarrow is installed.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
+    import numpy as np
+
+    parquet = have_pyarrow() if parquet is None else parquet
+    cols = {k: np.asarray(v) for k, v in columns.items()}
+    if parquet:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        arrays = {}
+        for k, v in cols.items():
+            if v.dtype.kind == "f":
+                arrays[k] = pa.array(v, mask=~np.isfinite(v))
+            else:
+                arrays[k] = pa.array(v)
+        table = pa.table(arrays)
+        return atomic_write(Path(f"{os.fspath(stem)}.parquet"),
+                            lambda tmp: pq.write_table(table, tmp))
+    names = list(cols)
+    n = len(next(iter(cols.values()))) if cols else 0
+
+    def cell(v) -> str:
+        if isinstance(v, (bool, np.bool_)):
+            return "true" if v else "false"
+        if isinstance(v, (float, np.floating)):
+            return repr(float(v)) if np.isfinite(v) else ""
+        return str(v)
+
+    lines = [",".join(names)]
+    lines += [",".join(cell(cols[k][i]) for k in names) for i in range(n)]
+    return atomic_write_text(Path(f"{os.fspath(stem)}.csv"), "\n".join(lines) + "\n")

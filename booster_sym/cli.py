@@ -24,6 +24,12 @@ Sub-commands
 ``loop [VEHICLE] --controller CTRL [--level L] [--json] [--out DIR]``
     The closed loop: roots, stability, margins, per-mode verdicts
     (:mod:`booster_sym.cli_loop`).
+``sweep PROFILE [--controller CTRL] [--step S] [--json] [--out DIR]``
+    Frozen-time sweep along a flight, events bisected
+    (:mod:`booster_sym.cli_sweep`).
+``montecarlo VEHICLE|PROFILE --controller CTRL --dispersions FILE --samples N``
+    The closed loop under dispersions, here or on Dask (``--workers K`` /
+    ``--scheduler ADDRESS``) (:mod:`booster_sym.cli_montecarlo`).
 ``cache info|clear``
     Where the compiled models are cached, what is there; empty the cache.
 
@@ -156,6 +162,9 @@ def build_parser() -> argparse.ArgumentParser:
     from booster_sym import cli_sweep
 
     cli_sweep.add_parser(sub)
+    from booster_sym import cli_montecarlo
+
+    cli_montecarlo.add_parser(sub, _VEHICLE_HELP)
     ca = sub.add_parser("cache", help="the disk cache of compiled models")
     ca.add_argument("action", choices=("info", "clear"),
                     help="info: directory and entries; clear: remove every entry")
@@ -456,7 +465,8 @@ class _InputError(Exception):
 
 _OUTPUTS = {"export": ("out", "--out"), "report": ("out", "--out"),
             "locus": ("out", "--out"), "latex": ("out", "--out"),
-            "compare": ("plot", "--plot")}
+            "compare": ("plot", "--plot"), "loop": ("out", "--out"),
+            "sweep": ("out", "--out"), "montecarlo": ("out", "--out")}
 """The output-path argument of each command: (attribute, option)."""
 
 
@@ -535,6 +545,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             from booster_sym import cli_sweep
 
             return cli_sweep.run(args, _with_warnings, _emit, _json)
+        if args.command == "montecarlo":
+            from booster_sym import cli_montecarlo
+
+            return cli_montecarlo.run(args, _with_warnings, _emit, _json)
         if args.command == "cache":
             return _cache(args)
         return _analyze(args)

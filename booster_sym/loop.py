@@ -38,7 +38,7 @@ from booster_sym.controller import UNITY, Controller, Rational
 from booster_sym.model import BoosterModel
 from booster_sym.roots import matrix_polynomial_roots
 
-__all__ = ["Loop", "Zeros_B1", "b1_rosenbrock"]
+__all__ = ["Loop", "Zeros_B1", "b1_rosenbrock", "closed_loop_matrix"]
 
 Expr = dict[int, tuple[float, float, float]]
 """A signal as a combination of pencil variables: column -> (c0, c1, c2)."""
@@ -48,11 +48,14 @@ class _Pencil:
     """Rows and columns of a degree-2 matrix polynomial, built block by block."""
 
     def __init__(self, R: np.ndarray) -> None:
+        # R: (3, N, N), or (K, 3, N, N) for a batch of equal structure (the
+        # coefficients are then arrays of shape (K,), broadcast throughout)
         self.rows: list[Expr] = []
-        self.n = R.shape[1]
-        for i in range(R.shape[1] - 1):     # the booster's dynamics rows
-            self.rows.append({j: tuple(R[:, i, j]) for j in range(R.shape[2])
-                              if np.any(R[:, i, j])})
+        self.batch = R.shape[:-3]
+        self.n = R.shape[-1]
+        for i in range(self.n - 1):         # the booster's dynamics rows
+            self.rows.append({j: tuple(R[..., c, i, j] for c in range(3))
+                              for j in range(self.n) if np.any(R[..., i, j])})
 
     def var(self) -> int:
         self.n += 1
@@ -60,24 +63,25 @@ class _Pencil:
 
     def block(self, unit: Rational, signal: Expr, out: int | None = None) -> int:
         """Append ``out = unit(signal)``; the output's column (new unless given)."""
+        # a Rational, or a batch of them (arrays with a leading batch axis)
         A, B, C, D = unit.state_space()
         k = unit.order
         z = [self.var() for _ in range(k)]
         for r in range(k):                  # p z_r - sum A z - B_r signal = 0
             row: Expr = {z[r]: (0.0, 1.0, 0.0)}
             for c in range(k):
-                if A[r, c]:
-                    _add(row, z[c], (-A[r, c], 0.0, 0.0))
-            if B[r]:
+                if np.any(A[..., r, c]):
+                    _add(row, z[c], (-A[..., r, c], 0.0, 0.0))
+            if np.any(B[..., r]):
                 for col, co in signal.items():
-                    _add(row, col, tuple(-B[r] * x for x in co))
+                    _add(row, col, tuple(-B[..., r] * x for x in co))
             self.rows.append(row)
         y = self.var() if out is None else out
         row = {y: (-1.0, 0.0, 0.0)}         # C z + D signal - y = 0
         for c in range(k):
-            if C[c]:
-                _add(row, z[c], (C[c], 0.0, 0.0))
-        if D:
+            if np.any(C[..., c]):
+                _add(row, z[c], (C[..., c], 0.0, 0.0))
+        if np.any(D):
             for col, co in signal.items():
                 _add(row, col, tuple(D * x for x in co))
         self.rows.append(row)
@@ -86,10 +90,11 @@ class _Pencil:
     def matrix(self) -> np.ndarray:
         if len(self.rows) != self.n:
             raise AssertionError(f"pencil is {len(self.rows)} x {self.n}")
-        M = np.zeros((3, self.n, self.n))
+        M = np.zeros(self.batch + (3, self.n, self.n))
         for i, row in enumerate(self.rows):
             for j, co in row.items():
-                M[:, i, j] = co
+                for c in range(3):
+                    M[..., c, i, j] = co[c]
         return M
 
 
@@ -111,8 +116,9 @@ def _sum(*exprs: Expr) -> Expr:
 
 
 def _row_expr(row: np.ndarray) -> Expr:
-    """A Rosenbrock output row (shape (3, N)) as an expression."""
-    return {j: tuple(row[:, j]) for j in range(row.shape[1]) if np.any(row[:, j])}
+    """A Rosenbrock output row (shape (3, N), or (K, 3, N)) as an expression."""
+    return {j: tuple(row[..., c, j] for c in range(3)) for j in range(row.shape[-1])
+            if np.any(row[..., j])}
 
 
 @dataclass(frozen=True)
@@ -255,12 +261,8 @@ class Loop:
         """
         k = self.S_oc if S_oc is None else float(S_oc)
         R, att, rate = self._rows
-        P = _Pencil(R)
-        y = self._output(P, att, rate)
-        u = R.shape[1] - 1
-        v = P.block(self.forward, _scale(y, -k))
-        P.block(self.actuator, {v: (1.0, 0.0, 0.0)}, out=u)
-        return P.matrix()
+        return closed_loop_matrix(R, att, rate, self.c1, self.c3, self.SR_rd,
+                                  self.forward, self.actuator, k)
 
     # ------------------------------------------------------------------
     # roots
@@ -532,10 +534,12 @@ def _gyro_rows(N: int, lam_ig: np.ndarray, lam_rg: np.ndarray
     ``theta_ig = theta_bar - sum lambda_ig q_i`` and ``theta_dot_rg = p
     (theta_bar - sum lambda_rg q_i)`` (A2-6), the modes' columns in order.
     """
-    att, rate = np.zeros((3, N)), np.zeros((3, N))
-    att[0, 0] = rate[1, 0] = 1.0
-    att[0, 1:N - 1] = -np.asarray(lam_ig, dtype=float)
-    rate[1, 1:N - 1] = -np.asarray(lam_rg, dtype=float)
+    lam_ig = np.asarray(lam_ig, dtype=float)   # (n,) or (K, n) for a batch
+    att = np.zeros(lam_ig.shape[:-1] + (3, N))
+    rate = np.zeros(lam_ig.shape[:-1] + (3, N))
+    att[..., 0, 0] = rate[..., 1, 0] = 1.0
+    att[..., 0, 1:N - 1] = -lam_ig
+    rate[..., 1, 1:N - 1] = -np.asarray(lam_rg, dtype=float)
     return att, rate
 
 
@@ -550,15 +554,54 @@ def _compensated_output(P: _Pencil, att: np.ndarray, rate: np.ndarray,
     return _sum(a, _scale(r, SR))
 
 
+def closed_loop_matrix(R: np.ndarray, att: np.ndarray, rate: np.ndarray,
+                       c1, c3, SR, forward, actuator, S_oc) -> np.ndarray:
+    """The closed loop's matrix polynomial from the booster's rows and the units.
+
+    One vehicle (``R`` of shape ``(3, N, N)``, ``att``/``rate`` ``(3, N)``,
+    scalars and :class:`~booster_sym.controller.Rational` units) or a batch
+    of equal structure (a leading axis ``K`` on ``R``, ``att``, ``rate``;
+    ``SR`` and ``S_oc`` scalars or ``(K,)``; units
+    :class:`~booster_sym.loopbatch.RationalBatch`).
+
+    Parameters
+    ----------
+    R : numpy.ndarray
+        The booster's Rosenbrock coefficients, constant first; last row the
+        output, last column the input.
+    att, rate : numpy.ndarray
+        The attitude and rate gyro rows.
+    c1, c3 : Rational or RationalBatch
+        Rate- and attitude-path compensation.
+    SR : float or numpy.ndarray
+        ``(SR)_rd``.
+    forward, actuator : Rational or RationalBatch
+        ``(PF)_c2`` with the delay, and ``(PF)_n``.
+    S_oc : float or numpy.ndarray
+        The loop gain.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(3, M, M)`` or ``(K, 3, M, M)``.
+    """
+    P = _Pencil(R)
+    y = _compensated_output(P, att, rate, c1, c3, SR)
+    u = R.shape[-2] - 1
+    v = P.block(forward, _scale(y, -S_oc))
+    P.block(actuator, {v: (1.0, 0.0, 0.0)}, out=u)
+    return P.matrix()
+
+
 def _output_matrix(R: np.ndarray, att: np.ndarray, rate: np.ndarray, c1: Rational,
                    c3: Rational, SR: float) -> np.ndarray:
     """The Rosenbrock matrix of ``delta -> delta_c''`` with c1, c3: input last."""
     P = _Pencil(R)
     P.rows.append(_compensated_output(P, att, rate, c1, c3, SR))
     M = P.matrix()
-    u = R.shape[1] - 1  # the booster's input column moves last
-    order = [j for j in range(M.shape[1]) if j != u] + [u]
-    return M[:, :, order]
+    u = R.shape[-2] - 1  # the booster's input column moves last
+    order = [j for j in range(M.shape[-1]) if j != u] + [u]
+    return M[..., order]
 
 
 def _structurally_singular(R: np.ndarray) -> bool:

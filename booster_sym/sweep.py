@@ -8,13 +8,14 @@ profile interpolated linearly between rows, :mod:`booster_sym.profile`):
   mode's Fig. 5 case (:func:`batched_cases`, the rule of
   :func:`booster_sym.cases.mode_case` on arrays);
 * with a controller: the closed-loop roots, batched
-  (:func:`closed_loop_eigenvalues`: each time's closed-loop matrix
-  polynomial of :meth:`booster_sym.loop.Loop.closed_loop_matrix`, built per
-  time, linearized and solved as one stacked eigenvalue problem), the
-  stability verdict (every root with ``Re < -1e-9 max(w, |p|)``, the rule
-  of :func:`booster_sym.verdicts.analyze_loop`) and the per-mode verdicts
-  and margins (:func:`~booster_sym.verdicts.analyze_loop` per time: its
-  frequency responses and Nyquist count are not batched).
+  (:class:`booster_sym.loopbatch.LoopBatch`: every time's closed-loop matrix
+  polynomial assembled at once, linearized and solved as one stacked
+  eigenvalue problem, :func:`closed_loop_eigenvalues`), the stability
+  verdict (every root with ``Re < -1e-9 max(w, |p|)``, the rule of
+  :func:`booster_sym.verdicts.analyze_loop`) and the per-mode verdicts and
+  margins (:func:`booster_sym.loopbatch.batch_verdicts`: the definitions of
+  :func:`~booster_sym.verdicts.analyze_loop`, vectorized over the times).
+  No per-time Python loop in the hot path.
 
 The controller may vary with time: a profile with an ``S_oc`` column is a
 gain schedule (``S_oc`` and ``SR_rd`` from the profile at each time), and the
@@ -187,9 +188,11 @@ def closed_loop_eigenvalues(M: np.ndarray, w: np.ndarray | float,
                             ) -> np.ndarray:
     """Finite roots of ``det(M0 + p M1 + p^2 M2)`` for a stack of matrix polynomials.
 
-    In ``s = p/w`` each polynomial is linearized to the ``2N`` pencil
-    ``A - s B`` (``A = [[0, I], [-M0, -w M1]]``, ``B = [[I, 0], [0, w^2 M2]]``,
-    rows equilibrated); with the shift ``sigma``, ``(A - sigma B)^-1 B`` has
+    In ``s = p/w`` each polynomial is linearized to the pencil ``A - s B``
+    of size ``N + r``, velocities only for the ``r`` columns ``J`` with a
+    ``p^2`` coefficient: ``A = [[-M0, 0], [0, I]]``,
+    ``B = [[w M1, w^2 M2[:, J]], [E_J, 0]]`` (``E_J`` selects ``x_J``; rows
+    equilibrated); with the shift ``sigma``, ``(A - sigma B)^-1 B`` has
     the eigenvalues ``mu = 1/(s - sigma)``. One batched
     :func:`numpy.linalg.solve` and :func:`numpy.linalg.eig`. The infinite
     eigenvalues (``mu = 0``, perturbed by rounding: a Jordan block of them
@@ -224,9 +227,19 @@ def closed_loop_eigenvalues(M: np.ndarray, w: np.ndarray | float,
     S2 = M[:, 2] * (w * w)[:, None, None]
     scale = np.maximum(np.abs(np.concatenate([S0, S1, S2], axis=2)).max(axis=2), 1e-300)
     S0, S1, S2 = (S / scale[:, :, None] for S in (S0, S1, S2))
-    eye, zero = np.broadcast_to(np.eye(N), (K, N, N)), np.zeros((K, N, N))
-    A = np.block([[zero, eye], [-S0, -S1]])
-    B = np.block([[eye, zero], [zero, S2]]).astype(complex)
+    # a compact linearization: velocities only of the columns J that carry
+    # p^2 anywhere in the batch, (M0 + s M1) x + s M2[:, J] y = 0, y = s x_J
+    J = np.nonzero(np.any(S2 != 0, axis=(0, 1)))[0]
+    r = len(J)
+    E = np.zeros((r, N))
+    E[np.arange(r), J] = 1.0
+    A = np.zeros((K, N + r, N + r))
+    B = np.zeros((K, N + r, N + r), dtype=complex)
+    A[:, :N, :N] = -S0
+    A[:, N:, N:] = np.eye(r)
+    B[:, :N, :N] = S1
+    B[:, :N, N:] = S2[:, :, J]
+    B[:, N:, :N] = E
     mu = np.linalg.eigvals(np.linalg.solve(A - sigma * B, B))
     if finite is None:
         from booster_sym.roots import matrix_polynomial_roots
@@ -330,11 +343,20 @@ def sweep_times(profile: Profile, step: float | None = None) -> np.ndarray:
     return np.minimum(t, t1)
 
 
+def _controllers(controller: ControllerLike, profile: Profile, times: np.ndarray,
+                 vals: dict) -> list[Controller]:
+    """The controller at every time (one, when it does not vary)."""
+    if isinstance(controller, Controller) and not profile.scheduled:
+        return [controller]
+    return [controller_at(controller, profile, float(t),
+                          {key: float(a[k]) for key, a in vals.items()})
+            for k, t in enumerate(times)]
+
+
 def _evaluate(profile: Profile, times: np.ndarray, controller: ControllerLike | None,
               level: str, gm: float, pm: float, verdicts: bool,
               bar: Any = None) -> dict:
-    from booster_sym.loop import Loop
-    from booster_sym.verdicts import analyze_loop
+    from booster_sym.loopbatch import LoopBatch, batch_verdicts
 
     vals = profile.values_at(times)
     model = BoosterModel.from_arrays(profile.vehicle_values(vals), profile.n_modes,
@@ -345,26 +367,17 @@ def _evaluate(profile: Profile, times: np.ndarray, controller: ControllerLike | 
            "frequency_ratio": ratio}
     if controller is None:
         return out
-    mats, ws, modes, rigid = [], [], [], []
-    for k, t in enumerate(times):
-        row = {key: float(a[k]) for key, a in vals.items()}
-        c = controller_at(controller, profile, float(t), row)
-        loop = Loop(model.row(k), c)
-        mats.append(loop.closed_loop_matrix())
-        ws.append(float(loop.model.reference_frequency()))
-        if verdicts:
-            a = analyze_loop(loop, gm, pm)
-            modes.append(a["modes"])
-            rigid.append(a["rigid"])
-        if bar is not None:
-            bar.update()
-    shapes = {m.shape for m in mats}
-    if len(shapes) != 1:
-        raise ValueError(f"the closed loop changes size along the flight: {shapes}")
-    w = np.array(ws)
-    roots = closed_loop_eigenvalues(np.stack(mats), w)
-    out.update(closed_loop_poles=roots, stable=_stable(roots, w),
-               modes=modes if verdicts else None, rigid=rigid if verdicts else None)
+    lb = LoopBatch(model, _controllers(controller, profile, times, vals))
+    roots = lb.closed_loop_poles()
+    modes = rigid = None
+    if verdicts:
+        bv = batch_verdicts(lb, gm, pm, roots)
+        modes = [bv.mode_verdicts(k) for k in range(len(times))]
+        rigid = [bv.rigid_margins(k) for k in range(len(times))]
+    if bar is not None:
+        bar.update(len(times))
+    out.update(closed_loop_poles=roots, stable=_stable(roots, lb.w_ref),
+               modes=modes, rigid=rigid)
     return out
 
 

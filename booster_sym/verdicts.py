@@ -16,7 +16,9 @@ as defaults):
 
 * A mode is **gain-stabilized** when ``|L(j omega)| < 1`` over its whole
   band: it cannot encircle ``-1`` whatever its phase. Its margin is the
-  *attenuation* ``-20 log10 max |L|`` (dB) over the band.
+  *attenuation* ``-20 log10 max |L|`` (dB) over the band (the maximum of
+  the grid and the band edges, refined by golden-section search:
+  :func:`booster_sym.loopbatch.peak_in_band`).
 * Otherwise it is **phase-stabilized**: the loop gain exceeds 1 near the
   resonance and stability rests on the phase there. Its margin is the
   *phase margin*: at each crossing of ``|L| = 1`` in the band, the angle
@@ -410,6 +412,22 @@ def _bands(freqs: Sequence[float]) -> list[tuple[float, float]]:
     return out
 
 
+def _peak(loop: Loop, w: np.ndarray, h: np.ndarray, lo: float, hi: float) -> float:
+    """``max |L(j omega)|`` over ``[lo, hi]``: the grid's, the edges', refined.
+
+    :func:`booster_sym.loopbatch.peak_in_band` with one row.
+    """
+    from booster_sym.loopbatch import peak_in_band
+
+    def f(rows, x):
+        return np.abs(np.asarray(loop.open_loop(1j * x)))
+
+    with np.errstate(all="ignore"):
+        peak, _ = peak_in_band(f, np.zeros(1, dtype=int), w[None, :],
+                               np.abs(h)[None, :], np.array([lo]), np.array([hi]))
+    return max(float(peak[0]), 0.0)
+
+
 def analyze_loop(loop: Loop, gain_margin_db: float = GAIN_MARGIN_DB,
                  phase_margin_deg: float = PHASE_MARGIN_DEG) -> dict:
     """Closed-loop roots, stability, rigid-body margins and per-mode verdicts.
@@ -491,8 +509,7 @@ def analyze_loop(loop: Loop, gain_margin_db: float = GAIN_MARGIN_DB,
 
     modes = []
     for i, (p, (lo, hi)) in enumerate(zip(poles_m, bands, strict=True), start=1):
-        inside = (w >= lo) & (w <= hi)
-        peak = float(np.max(np.abs(h[inside]))) if inside.any() else 0.0
+        peak = _peak(loop, w, h, lo, hi)
         peak_db = 20 * math.log10(peak) if peak > 0 else -math.inf
         m_unit = [(x, v) for x, v in unit if lo <= x <= hi]
         m_real = [(x, v) for x, v in real if lo <= x <= hi]

@@ -99,8 +99,25 @@ def test_batched_closed_loop_roots_are_the_loops(greensite, closed) -> None:
         got = closed.closed_loop_poles[k]
         _match(got[np.isfinite(got)], want)
         a = analyze_loop(loop)
-        assert closed.modes[k][0].to_json() == a["modes"][0].to_json()
+        _same_verdict(closed.modes[k][0], a["modes"][0])
         assert bool(closed.stable[k]) == a["stable"]
+
+
+def _same_verdict(got, want) -> None:
+    """The batched verdict (its own grid) agrees with analyze_loop's."""
+    assert got.stabilization == want.stabilization
+    assert got.closed_loop_stable == want.closed_loop_stable
+    assert got.meets == want.meets
+    for name, tol in (("attenuation_db", 0.01), ("phase_margin_deg", 0.01),
+                      ("gain_margin_db", 1e-6), ("peak_gain_db", 0.01),
+                      ("required_c2_phase_deg", 1e-6), ("departure_deg", 1e-6),
+                      ("frequency", 1e-9)):
+        g, w = getattr(got, name), getattr(want, name)
+        assert (g is None) == (w is None), name
+        if g is not None:
+            assert g == pytest.approx(w, abs=tol), name
+    assert len(got.unit_crossings) == len(want.unit_crossings)
+    assert np.allclose(got.unit_crossings, want.unit_crossings, rtol=1e-9)
 
 
 def test_schedule_replaces_the_controllers_gains(greensite) -> None:
