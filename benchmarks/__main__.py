@@ -9,15 +9,18 @@ Runs, in this order, and writes under ``benchmarks/results/``:
   (:mod:`benchmarks.bench_derive`);
 * ``zeros.md``: accuracy and time of the zero finders versus the number of
   modes (:mod:`benchmarks.bench_zeros`);
+* ``montecarlo.md``: Monte Carlo samples/s (10^6 samples, n = 3 with a
+  controller) in one process and on a 2-worker local Dask cluster, and the
+  memory per million samples (:mod:`benchmarks.bench_montecarlo`);
 * ``large.md``: the stages of an analysis (build, Fig. 2, poles, zeros by the
   pencil and the batch route, successive locus) at 50, 100 and 200 modes
   through the Python API, each beside a baseline of the same run
   (:mod:`benchmarks.bench_large`).
 
 Options: ``--quick`` (fewer repetitions, smaller tables: a smoke run),
-``--only targets|derive|zeros|large``, ``--slow`` (also the successive locus
+``--only targets|derive|zeros|montecarlo|large``, ``--slow`` (also the successive locus
 at 200 modes in ``large.md``: several minutes more; without it that row says
-it was not run). The default run takes about 10 minutes on 2 cores.
+it was not run). The default run takes about 20 minutes on 2 cores.
 """
 
 from __future__ import annotations
@@ -101,7 +104,8 @@ def main(argv=None) -> int:
                                  description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true",
                     help="fewer repetitions and smaller sizes (a smoke run)")
-    ap.add_argument("--only", choices=("targets", "derive", "zeros", "large"),
+    ap.add_argument("--only", choices=("targets", "derive", "zeros", "montecarlo",
+                                       "large"),
                     default=None)
     ap.add_argument("--slow", action="store_true",
                     help="large.md: also the successive locus at 200 modes (minutes)")
@@ -146,6 +150,19 @@ def main(argv=None) -> int:
         print("benchmarks: zero finders ...", file=sys.stderr)
         bench_zeros.main(["--modes", *(["2", "5"] if args.quick else
                                        ["2", "5", "10", "20", "30", "50"])])
+    if args.only in (None, "montecarlo"):
+        import bench_montecarlo
+
+        print("benchmarks: Monte Carlo, one process and Dask ...", file=sys.stderr)
+        rows = bench_montecarlo.run(quick=args.quick)
+        text = "\n".join([
+            "# Monte Carlo", "",
+            "Written by `python -m benchmarks --only montecarlo`; the example "
+            "vehicle (n = 3) with the `example` controller, four dispersed mode "
+            "parameters; every figure beside its baseline measured in the same run.",
+            "", *machine(), "", targets_table(rows), ""])
+        atomic_write_text(RESULTS / "montecarlo.md", text)
+        print(text)
     if args.only in (None, "large"):
         import bench_large
 

@@ -8,6 +8,8 @@ Markdown table to stdout. Greensite's shipped profile (0-150 s) is swept at
   ``BoosterModel.from_arrays``: Fig. 2, poles, zeros, cases) against
   ``BoosterModel.from_values(...)`` per time with ``fig2()``, ``poles()``,
   ``zeros()`` and ``cases()``;
+* the closed-loop sweep with Greensite's autopilot (batched verdicts) against
+  ``Loop`` + :func:`~booster_sym.verdicts.analyze_loop` per time;
 * closed-loop roots: :func:`booster_sym.sweep.closed_loop_eigenvalues` on the
   stacked closed-loop matrices against ``matrix_polynomial_roots`` per time
   (:meth:`Loop.closed_loop_poles`' route) on the same matrices (building the
@@ -99,16 +101,28 @@ def run(step: float = 0.1, repeats: int = 3, quick: bool = False) -> list[dict]:
     te = _best(lambda: closed_loop_eigenvalues(M, w), repeats)
     tr = _best(lambda: [matrix_polynomial_roots(M[k], w[k]) for k in range(K)],
                max(1, repeats - 1))
+    from booster_sym.verdicts import analyze_loop
+
     tv = _best(lambda: sweep(profile, greensite_schedule, times=times,
                              events=False), 1)
     ts = _best(lambda: sweep(profile, greensite_schedule, times=times,
                              verdicts=False, events=False), 1)
+    few = times[::10]
+    t0 = time.perf_counter()
+    for t in few:
+        analyze_loop(loop_at(t))
+    tp = (time.perf_counter() - t0) / len(few)
     return [
         {"target": f"closed-loop sweep with Greensite's autopilot, {K} times, "
-                   "roots and stability only (times/s)",
+                   "batched roots, stability and per-mode verdicts (times/s)",
+         "goal": "faster than the per-time loop", "measured": K / tv,
+         "baseline": 1 / tp,
+         "baseline_what": f"Loop + analyze_loop per time ({len(few)} times)",
+         "met": K / tv > 1 / tp},
+        {"target": f"closed-loop sweep, {K} times, roots and stability only "
+                   "(times/s)",
          "goal": "-", "measured": K / ts, "baseline": K / tv,
-         "baseline_what": "the same with the per-time verdicts (analyze_loop)",
-         "met": True},
+         "baseline_what": "the same with the batched verdicts", "met": True},
         {"target": f"open-loop sweep, Greensite, {K} times (times/s)",
          "goal": "faster than the per-time loop", "measured": K / tb,
          "baseline": K / tl, "baseline_what": "BoosterModel per time: fig2, "

@@ -27,6 +27,10 @@ Sub-commands
 ``sweep PROFILE [--controller CTRL] [--step S] [--json] [--out DIR]``
     Frozen-time sweep along a flight, events bisected
     (:mod:`booster_sym.cli_sweep`).
+``sensitivity [VEHICLE] [--controller CTRL] [--parameters a,b] [--json]``
+    Derivatives of every zero and margin with respect to the vehicle's
+    parameters, from the symbolic expressions, ranked
+    (:mod:`booster_sym.cli_sensitivity`).
 ``montecarlo VEHICLE|PROFILE --controller CTRL --dispersions FILE --samples N``
     The closed loop under dispersions, here or on Dask (``--workers K`` /
     ``--scheduler ADDRESS``) (:mod:`booster_sym.cli_montecarlo`).
@@ -165,6 +169,9 @@ def build_parser() -> argparse.ArgumentParser:
     from booster_sym import cli_montecarlo
 
     cli_montecarlo.add_parser(sub, _VEHICLE_HELP)
+    from booster_sym import cli_sensitivity
+
+    cli_sensitivity.add_parser(sub, _VEHICLE_HELP)
     ca = sub.add_parser("cache", help="the disk cache of compiled models")
     ca.add_argument("action", choices=("info", "clear"),
                     help="info: directory and entries; clear: remove every entry")
@@ -545,6 +552,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             from booster_sym import cli_sweep
 
             return cli_sweep.run(args, _with_warnings, _emit, _json)
+        if args.command == "sensitivity":
+            from booster_sym import cli_sensitivity
+
+            vehicle = _vehicle(args.vehicle)
+            return cli_sensitivity.run(args, vehicle, _with_warnings, _emit, _json)
         if args.command == "montecarlo":
             from booster_sym import cli_montecarlo
 

@@ -49,14 +49,15 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
     mp = sub.add_parser("montecarlo", help="the closed loop under dispersions: "
                         "probabilities of instability and of lost margins")
     mp.add_argument("source", metavar="VEHICLE|PROFILE",
-                    help="a vehicle TOML file, or a flight profile (.csv, a TOML "
-                         "with [[rows]], or a shipped profile such as 'greensite')")
+                    help="a vehicle TOML file or shipped vehicle ('example'), or a "
+                         "flight profile (.csv, a TOML with [[rows]], or a shipped "
+                         "profile such as 'greensite')")
     mp.add_argument("--controller", required=True, metavar="CTRL",
                     help="controller file or shipped name; with a profile also "
                          "'greensite' (Greensite's autopilot along the flight)")
     mp.add_argument("--dispersions", required=True, metavar="FILE",
                     help="dispersion TOML file (seed, [parameters.NAME], "
-                         "[[correlations]])")
+                         "[[correlations]]) or a shipped name ('example')")
     mp.add_argument("--samples", required=True, type=_positive_int, metavar="N")
     mp.add_argument("--level", "--model", dest="level",
                     choices=("simplified", "approximate"), default="simplified")
@@ -90,24 +91,6 @@ def _is_profile(arg: str) -> bool:
         except OSError:
             return False
     return False
-
-
-def _vehicle_path(arg: str) -> str | None:
-    """A vehicle file, or ``None`` for the built-in example when so named."""
-    import os
-
-    from booster_sym.vehicle import builtin_names
-
-    if not os.path.exists(arg) and arg in builtin_names():
-        return None if arg == "example" else _builtin_file(arg)
-    return arg
-
-
-def _builtin_file(name: str) -> str:
-    from importlib import resources
-
-    return str(resources.files("booster_sym").joinpath("data", "vehicles",
-                                                       f"{name}.toml"))
 
 
 def _fmt(x, digits: int = 4) -> str:
@@ -326,12 +309,12 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     booster_sym.vehicle.VehicleError
         A bad vehicle, profile, controller or dispersion file (exit 2).
     """
-    from booster_sym.dispersion import load_dispersion
+    from booster_sym.dispersion import find_dispersion
     from booster_sym.montecarlo import MonteCarlo, montecarlo_json
     from booster_sym.montecarlo import run as run_mc
     from booster_sym.profile import ProfileError
 
-    dispersion = with_warnings(lambda: load_dispersion(args.dispersions))
+    dispersion = with_warnings(lambda: find_dispersion(args.dispersions))
     kw = {"level": args.level, "gain_margin_db": args.gain_margin,
           "phase_margin_deg": args.phase_margin}
     if _is_profile(args.source):
@@ -354,7 +337,13 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
 
         if args.step is not None:
             raise ProfileError("--step", "--step", "only with a flight profile")
-        vehicle = _vehicle(_vehicle_path(args.source))
+        from booster_sym._shipped import is_path
+        from booster_sym.vehicle import builtin_names, builtin_vehicle
+
+        if not is_path(args.source) and args.source in builtin_names():
+            vehicle = with_warnings(lambda: builtin_vehicle(args.source))
+        else:
+            vehicle = _vehicle(args.source)
         controller = with_warnings(lambda: find_controller(args.controller))
         task = MonteCarlo.from_vehicle(vehicle, controller, dispersion, **kw)
     try:

@@ -24,7 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["add_parser", "run", "sweep_text", "sweep_csv", "summary_markdown",
+__all__ = ["add_parser", "run", "sweep_text", "sweep_csv", "sweep_table",
+           "summary_markdown",
            "write_outputs"]
 
 
@@ -58,9 +59,16 @@ def add_parser(sub) -> argparse.ArgumentParser:
                     help="closed-loop roots and stability only (faster)")
     sp.add_argument("--gain-margin", type=float, default=6.0, metavar="DB")
     sp.add_argument("--phase-margin", type=float, default=30.0, metavar="DEG")
+    par = sp.add_mutually_exclusive_group()
+    par.add_argument("--workers", type=int, default=None, metavar="K",
+                     help="evaluate chunks of times on a local Dask cluster of K "
+                          "processes")
+    par.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                     help="evaluate chunks of times on the Dask cluster at ADDRESS")
     sp.add_argument("--json", action="store_true", help="print one JSON object")
     sp.add_argument("--out", default=None, metavar="DIR",
-                    help="write sweep.csv, the plots and sweep_summary.md into DIR")
+                    help="write sweep.csv (and sweep.parquet where pyarrow is "
+                         "installed), the plots and sweep_summary.md into DIR")
     return sp
 
 
@@ -139,6 +147,42 @@ def sweep_csv(result) -> str:
     -------
     str
     """
+    head, rows = _sweep_rows(result)
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(head)
+    for row in rows:
+        w.writerow([_fmt(float(x)) if isinstance(x, (float, np.floating)) else x
+                    for x in row])
+    return buf.getvalue()
+
+
+def sweep_table(result) -> dict[str, np.ndarray]:
+    """The columns of :func:`sweep_csv` as arrays (for Parquet).
+
+    Parameters
+    ----------
+    result : SweepResult
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Floats (``nan`` where none), integers, and the stabilization strings.
+    """
+    head, rows = _sweep_rows(result)
+    out = {}
+    for j, name in enumerate(head):
+        col = [r[j] for r in rows]
+        if name.startswith("stabilization_"):
+            out[name] = np.array(col, dtype=str)
+        elif name.startswith(("case_", "meets_")) or name == "stable":
+            out[name] = np.array(col, dtype=np.int64)
+        else:
+            out[name] = np.array([math.nan if x is None else float(x) for x in col])
+    return out
+
+
+def _sweep_rows(result) -> tuple[list[str], list[list]]:
     n = result.profile.n_modes
     f = result.fig2
     head = ["t", "S_theta", "omega_z0_sq", "I_E"]
@@ -155,9 +199,7 @@ def sweep_csv(result) -> str:
             for i in range(1, n + 1):
                 head += [f"stabilization_{i}", f"margin_{i}", f"gain_margin_db_{i}",
                          f"peak_gain_db_{i}", f"meets_{i}"]
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(head)
+    rows = []
     for k, t in enumerate(result.times):
         row = [t, f.S_theta[k], f.omega_z0_sq[k], f.I_E[k]]
         for i in range(n):
@@ -177,9 +219,8 @@ def sweep_csv(result) -> str:
                     row += [m.stabilization, _margin(m),
                             math.nan if m.gain_margin_db is None else m.gain_margin_db,
                             m.peak_gain_db, int(m.meets)]
-        w.writerow([_fmt(float(x)) if isinstance(x, (float, np.floating)) else x
-                    for x in row])
-    return buf.getvalue()
+        rows.append(row)
+    return head, rows
 
 
 def summary_markdown(result) -> str:
@@ -276,6 +317,11 @@ def write_outputs(result, out: str | Path) -> list[Path]:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     files = [atomic_write_text(out / "sweep.csv", sweep_csv(result))]
+    from booster_sym._io import atomic_write_table, have_pyarrow
+
+    if have_pyarrow():
+        files.append(atomic_write_table(out / "sweep", sweep_table(result),
+                                        parquet=True))
     try:
         from booster_sym.plots import require_matplotlib
 
@@ -378,6 +424,9 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     tol = TOLERANCE if args.tolerance is None else args.tolerance
     if not (math.isfinite(tol) and tol > 0):
         raise ProfileError("--tolerance", "--tolerance", f"must be > 0, got {tol!r}")
+    if args.workers is not None and args.workers < 1:
+        raise ProfileError("--workers", "--workers", f"must be >= 1, got "
+                           f"{args.workers}")
     controller = _controller(args.controller)
     if args.controller == "greensite" and (profile.times[0] < 0
                                            or profile.times[-1] > 150):
@@ -386,7 +435,8 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     result = with_warnings(lambda: sweep(
         profile, controller, step=args.step, level=args.level,
         gain_margin_db=args.gain_margin, phase_margin_deg=args.phase_margin,
-        verdicts=not args.no_verdicts, tolerance=tol, progress=True),
+        verdicts=not args.no_verdicts, tolerance=tol, progress=True,
+        workers=args.workers, scheduler=args.scheduler),
         profile.path)
     files = write_outputs(result, args.out) if args.out else []
     emit(to_json(sweep_json(result)) if args.json else sweep_text(result))

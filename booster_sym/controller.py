@@ -606,12 +606,6 @@ def controller_toml(controller: Controller, comment: str = "") -> str:
     return head + tomli_w.dumps(controller.to_dict())
 
 
-def _builtin_dir() -> Any:
-    from importlib import resources
-
-    return resources.files("booster_sym").joinpath("data", "controllers")
-
-
 def builtin_controller_names() -> list[str]:
     """Names of the controllers shipped in ``booster_sym/data/controllers``.
 
@@ -619,8 +613,9 @@ def builtin_controller_names() -> list[str]:
     -------
     list of str
     """
-    return sorted(e.name[:-5] for e in _builtin_dir().iterdir()
-                  if e.name.endswith(".toml"))
+    from booster_sym._shipped import shipped_names
+
+    return shipped_names("controllers")
 
 
 def builtin_controller(name: str) -> Controller:
@@ -644,7 +639,9 @@ def builtin_controller(name: str) -> Controller:
     if name not in names:
         raise _err(label, "<name>", f"no built-in controller {name!r}"
                    + _suggestion(str(name), names, "available"))
-    raw = _builtin_dir().joinpath(f"{name}.toml").read_bytes()
+    from booster_sym._shipped import shipped_bytes
+
+    _, raw = shipped_bytes("controllers", name)
     return controller_from_dict(_loads(raw, label, ControllerError), label)
 
 
@@ -666,7 +663,9 @@ def find_controller(arg: str) -> Controller:
     ControllerError
         Neither a file nor a shipped name (the shipped names are listed).
     """
-    if os.path.exists(arg) or os.sep in arg or arg.endswith(".toml"):
+    from booster_sym._shipped import is_path
+
+    if is_path(arg):
         return load_controller(arg)
     if arg in builtin_controller_names():
         return builtin_controller(arg)

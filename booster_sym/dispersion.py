@@ -51,7 +51,8 @@ from booster_sym.model import AERO_KEYS, BOOSTER_KEYS, MODE_KEYS
 from booster_sym.vehicle import VehicleError, _suggestion, mode_key
 
 __all__ = ["CHUNK", "DISTRIBUTIONS", "Dispersion", "DispersionError", "Parameter",
-           "dispersion_from_dict", "load_dispersion", "sign_rules"]
+           "builtin_dispersion_names", "dispersion_from_dict", "find_dispersion",
+           "load_dispersion", "sign_rules", "vehicle_keys"]
 
 CHUNK = 5_000
 """Samples per chunk (fixed: the samples do not depend on the workers)."""
@@ -457,3 +458,45 @@ def load_dispersion(path: str | os.PathLike[str]) -> Dispersion:
 
     file, raw = _read_file(path, DispersionError)
     return dispersion_from_dict(_loads(raw, file, DispersionError), file)
+
+
+def builtin_dispersion_names() -> list[str]:
+    """Names of the dispersion files shipped in ``booster_sym/data/dispersions``.
+
+    Returns
+    -------
+    list of str
+    """
+    from booster_sym._shipped import shipped_names
+
+    return shipped_names("dispersions")
+
+
+def find_dispersion(arg: str) -> Dispersion:
+    """A dispersion file, or a shipped one named ``arg`` (``example``).
+
+    Parameters
+    ----------
+    arg : str
+
+    Returns
+    -------
+    Dispersion
+
+    Raises
+    ------
+    DispersionError
+        Neither a file nor a shipped name (the shipped names are listed).
+    """
+    from booster_sym._shipped import is_path, shipped_bytes
+
+    if is_path(arg):
+        return load_dispersion(arg)
+    found = shipped_bytes("dispersions", arg)
+    if found is None:
+        raise DispersionError(arg, "<file>", "file not found (built-in dispersions: "
+                              + ", ".join(builtin_dispersion_names()) + ")")
+    from booster_sym.vehicle import _loads
+
+    label = f"<built-in dispersions:{arg}>"
+    return dispersion_from_dict(_loads(found[1], label, DispersionError), label)

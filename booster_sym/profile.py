@@ -46,7 +46,6 @@ import re
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -421,10 +420,6 @@ def load_profile(path: str | os.PathLike[str]) -> Profile:
     return _parse_csv(text, file)
 
 
-def _builtin_dir() -> Any:
-    return resources.files("booster_sym").joinpath("data", "profiles")
-
-
 def builtin_profile_names() -> list[str]:
     """Names of the profiles shipped in ``booster_sym/data/profiles``.
 
@@ -432,8 +427,9 @@ def builtin_profile_names() -> list[str]:
     -------
     list of str
     """
-    return sorted(e.name.rsplit(".", 1)[0] for e in _builtin_dir().iterdir()
-                  if e.name.endswith((".csv", ".toml")))
+    from booster_sym._shipped import shipped_names
+
+    return shipped_names("profiles", (".csv", ".toml"))
 
 
 def find_profile(arg: str) -> Profile:
@@ -452,17 +448,17 @@ def find_profile(arg: str) -> Profile:
     ProfileError
         Neither a file nor a shipped name.
     """
-    if os.path.exists(arg) or os.sep in arg or arg.endswith((".csv", ".toml")):
+    from booster_sym._shipped import is_path, shipped_bytes
+
+    if is_path(arg, (".csv", ".toml")):
         return load_profile(arg)
-    if arg in builtin_profile_names():
-        for ext in (".csv", ".toml"):
-            entry = _builtin_dir().joinpath(arg + ext)
-            if entry.is_file():
-                label = f"<built-in profile:{arg}>"
-                raw = entry.read_bytes()
-                if ext == ".toml":
-                    return _parse_toml(raw, label)
-                return _parse_csv(raw.decode("utf-8"), label)
+    found = shipped_bytes("profiles", arg, (".csv", ".toml"))
+    if found is not None:
+        ext, raw = found
+        label = f"<built-in profile:{arg}>"
+        if ext == ".toml":
+            return _parse_toml(raw, label)
+        return _parse_csv(raw.decode("utf-8"), label)
     raise _err(arg, "<file>", "file not found (built-in profiles: "
                + ", ".join(builtin_profile_names()) + ")")
 

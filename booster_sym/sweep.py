@@ -362,7 +362,7 @@ def _evaluate(profile: Profile, times: np.ndarray, controller: ControllerLike | 
     model = BoosterModel.from_arrays(profile.vehicle_values(vals), profile.n_modes,
                                      level=level, name=profile.name)
     cases, slope, ratio = batched_cases(model)
-    out = {"model": model, "fig2": model.fig2(), "poles": model.poles(),
+    out = {"fig2": model.fig2(), "poles": model.poles(),
            "zeros": model.zeros(), "cases": cases, "slope_ratio": slope,
            "frequency_ratio": ratio}
     if controller is None:
@@ -381,6 +381,56 @@ def _evaluate(profile: Profile, times: np.ndarray, controller: ControllerLike | 
     return out
 
 
+SWEEP_CHUNK = 64
+"""Times per task of a sweep on Dask."""
+
+
+@dataclass(frozen=True)
+class _SweepTask:
+    profile: Profile
+    times: np.ndarray
+    controller: Any
+    level: str
+    gm: float
+    pm: float
+    verdicts: bool
+
+
+def _sweep_chunk(task: _SweepTask, j: int, size: int) -> dict:
+    """One chunk of a sweep's times (a Dask task)."""
+    t = task.times[j * SWEEP_CHUNK: j * SWEEP_CHUNK + size]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ev = _evaluate(task.profile, t, task.controller, task.level, task.gm,
+                       task.pm, task.verdicts)
+    ev["chunk"] = j
+    return ev
+
+
+def _pad_cat(parts: list[np.ndarray]) -> np.ndarray:
+    width = max(p.shape[1] for p in parts)
+    return np.concatenate([np.pad(p, ((0, 0), (0, width - p.shape[1])),
+                                  constant_values=np.nan) for p in parts])
+
+
+def _join(parts: list[dict]) -> dict:
+    """The chunks' evaluations as one (in time order)."""
+    parts = sorted(parts, key=lambda p: p["chunk"])
+    f = parts[0]["fig2"]
+    out = {"fig2": Fig2Arrays(*(np.concatenate([getattr(p["fig2"], k) for p in parts])
+                                for k in f.__dataclass_fields__)),
+           "poles": _pad_cat([p["poles"] for p in parts]),
+           "zeros": _pad_cat([p["zeros"] for p in parts])}
+    for k in ("cases", "slope_ratio", "frequency_ratio"):
+        out[k] = np.concatenate([p[k] for p in parts])
+    if "closed_loop_poles" in parts[0]:
+        out["closed_loop_poles"] = _pad_cat([p["closed_loop_poles"] for p in parts])
+        out["stable"] = np.concatenate([p["stable"] for p in parts])
+        for k in ("modes", "rigid"):
+            out[k] = None if parts[0][k] is None else [x for p in parts for x in p[k]]
+    return out
+
+
 def _state(ev: dict, kind: str, mode: int | None, k: int = 0) -> Any:
     if kind == "case":
         c = int(ev["cases"][k, mode - 1])
@@ -395,7 +445,8 @@ def sweep(profile: Profile, controller: ControllerLike | None = None,
           step: float | None = None, level: str = "simplified",
           gain_margin_db: float = 6.0, phase_margin_deg: float = 30.0,
           verdicts: bool = True, events: bool = True,
-          tolerance: float = TOLERANCE, progress: bool = False) -> SweepResult:
+          tolerance: float = TOLERANCE, progress: bool = False,
+          workers: int | None = None, scheduler: str | None = None) -> SweepResult:
     """Sweep a profile: Fig. 2, poles, zeros, cases; closed loop with a controller.
 
     Parameters
@@ -419,6 +470,12 @@ def sweep(profile: Profile, controller: ControllerLike | None = None,
         Bracket width of the event times (s).
     progress : bool
         A progress bar on stderr (:func:`booster_sym.progress.progress`).
+    workers : int, optional
+        Evaluate chunks of :data:`SWEEP_CHUNK` times on a local Dask cluster
+        of this many processes (:func:`booster_sym.parallel.map_chunks`).
+    scheduler : str, optional
+        ... or on the Dask cluster at this address. Either way the result is
+        the single-process one; the events are bisected in this process.
 
     Returns
     -------
@@ -432,13 +489,24 @@ def sweep(profile: Profile, controller: ControllerLike | None = None,
                          "(Fig. 2 and the cases)")
     t = (sweep_times(profile, step) if times is None
          else np.asarray(times, dtype=float))
-    bar = (bar_of(len(t), "sweep") if progress and controller is not None
-           else NullProgress())
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        with bar:
-            ev = _evaluate(profile, t, controller, level, gain_margin_db,
-                           phase_margin_deg, verdicts, bar)
+        if workers is None and scheduler is None:
+            bar = (bar_of(len(t), "sweep") if progress and controller is not None
+                   else NullProgress())
+            with bar:
+                ev = _evaluate(profile, t, controller, level, gain_margin_db,
+                               phase_margin_deg, verdicts, bar)
+        else:
+            from booster_sym.parallel import map_chunks
+
+            task = _SweepTask(profile, t, controller, level, gain_margin_db,
+                              phase_margin_deg, verdicts)
+            chunks = [(j, min(SWEEP_CHUNK, len(t) - j * SWEEP_CHUNK))
+                      for j in range((len(t) + SWEEP_CHUNK - 1) // SWEEP_CHUNK)]
+            ev = _join(map_chunks(_sweep_chunk, task, chunks, workers=workers,
+                                  scheduler=scheduler, progress=progress,
+                                  label="sweep"))
         found = (_events(profile, t, ev, controller, level, gain_margin_db,
                          phase_margin_deg, verdicts, tolerance) if events else [])
     return SweepResult(profile, t, level, ev["fig2"], ev["poles"], ev["zeros"],

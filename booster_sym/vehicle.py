@@ -65,7 +65,6 @@ import unicodedata
 import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from importlib import resources
 from typing import Any
 
 __all__ = [
@@ -1001,10 +1000,6 @@ def load_vehicle(path: str | os.PathLike[str]) -> Vehicle:
     return vehicle_from_dict(_loads(raw, file), file)
 
 
-def _builtin_dir() -> Any:
-    return resources.files("booster_sym").joinpath("data", "vehicles")
-
-
 def builtin_names() -> list[str]:
     """Names of the vehicles shipped in ``booster_sym/data/vehicles``.
 
@@ -1013,12 +1008,9 @@ def builtin_names() -> list[str]:
     list of str
         Sorted file stems, e.g. ``["example", "rigid"]``.
     """
-    directory = _builtin_dir()
-    return sorted(
-        entry.name[: -len(".toml")]
-        for entry in directory.iterdir()
-        if entry.name.endswith(".toml") and entry.is_file()
-    )
+    from booster_sym._shipped import shipped_names
+
+    return shipped_names("vehicles")
 
 
 def builtin_vehicle(name: str = "example") -> Vehicle:
@@ -1047,5 +1039,7 @@ def builtin_vehicle(name: str = "example") -> Vehicle:
             "<name>",
             f"no built-in vehicle {name!r}{_suggestion(str(name), names, 'available')}",
         )
-    raw = _builtin_dir().joinpath(f"{name}.toml").read_bytes()
+    from booster_sym._shipped import shipped_bytes
+
+    _, raw = shipped_bytes("vehicles", name)
     return vehicle_from_dict(_loads(raw, label), label)

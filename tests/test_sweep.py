@@ -194,10 +194,41 @@ def test_cli_sweep_json_and_out(tmp_path, capsys, greensite) -> None:
                          "--step", "75", "--out", tmp_path / "o")
     assert code == 0 and "closed loop stable at 3 of 3 times" in out
     names = sorted(p.name for p in (tmp_path / "o").iterdir())
-    assert names == ["sweep.csv", "sweep_margins.png", "sweep_summary.md",
-                     "sweep_tracks.png"]
+    from booster_sym._io import have_pyarrow
+
+    want = ["sweep.csv", "sweep_margins.png", "sweep_summary.md", "sweep_tracks.png"]
+    if have_pyarrow():
+        want.insert(1, "sweep.parquet")
+    assert names == want
     lines = (tmp_path / "o" / "sweep.csv").read_text().splitlines()
     assert len(lines) == 4 and lines[0].startswith("t,S_theta")
+    if have_pyarrow():  # the same table as the CSV
+        import csv
+
+        import pyarrow.parquet as pq
+
+        table = pq.read_table(tmp_path / "o" / "sweep.parquet").to_pydict()
+        rows = list(csv.reader(lines))
+        assert list(table) == rows[0]
+        for j, name in enumerate(rows[0]):
+            for k in range(3):
+                cell, value = rows[k + 1][j], table[name][k]
+                if name.startswith("stabilization_"):
+                    assert cell == value
+                elif cell in ("", "nan", "-"):
+                    assert value is None or value != value
+                else:
+                    assert float(cell) == pytest.approx(value, rel=1e-5)  # 6 digits
+
+
+def test_sweep_on_dask_is_the_single_process_sweep(greensite) -> None:
+    pytest.importorskip("dask.distributed")
+    times = np.linspace(0.0, 150.0, 70)  # two chunks of times
+    here = sweep_json(sweep(greensite, greensite_schedule, times=times,
+                            events=False))
+    there = sweep_json(sweep(greensite, greensite_schedule, times=times,
+                             events=False, workers=2))
+    assert there == here
 
 
 @pytest.mark.parametrize("argv, field", [
