@@ -741,11 +741,13 @@ def _wrap(deg: np.ndarray) -> np.ndarray:
     return np.where(out == -180.0, 180.0, out)
 
 
-GEOMETRIC_POINTS = 240
+GEOMETRIC_POINTS = 120
 """Geometric grid points per vehicle (over the span of the singularities x 1e+-3)."""
 
-CLUSTER = np.geomspace(1e-2, 1e3, 24)
-"""Offsets ``t`` of the points ``omega_d + sigma t`` at each near-axis singularity."""
+CLUSTER = np.concatenate([np.tan(np.radians(np.linspace(-88.0, 88.0, 23))),
+                          [-1e3, -200.0, -60.0, 60.0, 200.0, 1e3]])
+"""Offsets ``t`` of the points ``omega_d + sigma t`` at each near-axis
+singularity: uniform in the phase of a single pole (8 deg apart), then far out."""
 
 
 def _bands(freq: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -773,7 +775,7 @@ def _grid(sing: np.ndarray, w_ref: np.ndarray) -> np.ndarray:
         hi = 1e3 * np.fmax(w_ref, np.nanmax(np.where(np.isnan(mag), 0.0, mag), 1))
     u = np.linspace(0.0, 1.0, GEOMETRIC_POINTS)
     geo = lo[:, None] * (hi / lo)[:, None] ** u[None, :]
-    t = np.concatenate([[0.0], CLUSTER, -CLUSTER])
+    t = CLUSTER
     near = np.isfinite(sing) & (sing.imag > 0) & (np.abs(sing.real) <= sing.imag)
     sig = np.maximum(np.abs(sing.real), 1e-9 * np.abs(sing))
     pts = sing.imag[:, :, None] + sig[:, :, None] * t[None, None, :]
@@ -795,39 +797,58 @@ magnitude changes by more than the factor :data:`REFINE_GAIN` across it."""
 REFINE_GAIN = 1.5
 
 
-def _split(lb: LoopBatch, rows: np.ndarray, a: np.ndarray, b: np.ndarray,
-           ha: np.ndarray, hb: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Split the intervals where ``L`` turns or grows fast into 8 (geometric).
+_COS_TURN = math.cos(math.radians(REFINE_DEG))
+
+
+@numba.njit(**_JIT)
+def _rough_pair(ha: complex, hb: complex, a: float, b: float) -> bool:
+    """Whether ``L`` turns or grows fast from ``a`` to ``b``."""
+    if not b > a:
+        return False
+    ma, mb = abs(ha), abs(hb)
+    if not (math.isfinite(ma) and math.isfinite(mb)) or ma == 0.0 or mb == 0.0:
+        return False
+    if mb > REFINE_GAIN * ma or ma > REFINE_GAIN * mb:
+        return True
+    return (ha.real * hb.real + ha.imag * hb.imag) < _COS_TURN * ma * mb
+
+
+@numba.njit(**_JIT)
+def _rough_grid(w: np.ndarray, h: np.ndarray) -> np.ndarray:  # pragma: no cover
+    K, F = w.shape
+    out = np.zeros((K, F - 1), dtype=np.bool_)
+    for k in range(K):
+        for j in range(F - 1):
+            out[k, j] = _rough_pair(h[k, j], h[k, j + 1], w[k, j], w[k, j + 1])
+    return out
+
+
+@numba.njit(**_JIT)
+def _rough_flat(a, b, ha, hb) -> np.ndarray:  # pragma: no cover
+    out = np.zeros(len(a), dtype=np.bool_)
+    for j in range(len(a)):
+        out[j] = _rough_pair(ha[j], hb[j], a[j], b[j])
+    return out
+
+
+def _subdivide(lb: LoopBatch, rows: np.ndarray, a: np.ndarray, b: np.ndarray,
+               ha: np.ndarray, hb: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Each interval split into 8 (geometric): the 8 pieces and the 7 new points.
 
     Two crossings of the negative real axis (or of the unit circle) within
     one interval would cancel in a sign test; where ``L`` changes little
-    across an interval they cannot occur. Returns the new flat interval list
-    and the interior points evaluated (``rows, x, h``).
+    across an interval (:func:`_rough_pair`) they cannot occur, elsewhere the
+    interval is split.
     """
-    with np.errstate(all="ignore"):
-        ratio = hb / ha
-        turn = np.abs(np.degrees(np.angle(ratio)))
-        grow = np.abs(np.log(np.abs(ratio)))
-    flag = ((turn > REFINE_DEG) | (grow > math.log(REFINE_GAIN))) & \
-        np.isfinite(ratio) & (b > a)
-    keep = ~flag
-    m = int(flag.sum())
-    if not m:
-        e = np.zeros(0)
-        return rows, a, b, ha, hb, rows[:0], e, e.astype(complex)
+    m = len(rows)
     u = np.arange(1, 8) / 8.0
-    fr, fa, fb = rows[flag], a[flag], b[flag]
-    pts = fa[:, None] * (fb / fa)[:, None] ** u[None, :]  # (m, 7)
-    hp = lb.open_loop(1j * pts.reshape(-1, 1), np.repeat(fr, 7))[:, 0].reshape(m, 7)
-    nodes = np.concatenate([fa[:, None], pts, fb[:, None]], axis=1)  # (m, 9)
-    hn = np.concatenate([ha[flag][:, None], hp, hb[flag][:, None]], axis=1)
-    sub_r = np.repeat(fr, 8)
-    out = (np.concatenate([rows[keep], sub_r]),
-           np.concatenate([a[keep], nodes[:, :-1].reshape(-1)]),
-           np.concatenate([b[keep], nodes[:, 1:].reshape(-1)]),
-           np.concatenate([ha[keep], hn[:, :-1].reshape(-1)]),
-           np.concatenate([hb[keep], hn[:, 1:].reshape(-1)]))
-    return out + (np.repeat(fr, 7), pts.reshape(-1), hp.reshape(-1))
+    pts = a[:, None] * (b / a)[:, None] ** u[None, :]  # (m, 7)
+    hp = lb.open_loop(1j * pts.reshape(-1, 1), np.repeat(rows, 7))[:, 0].reshape(m, 7)
+    nodes = np.concatenate([a[:, None], pts, b[:, None]], axis=1)  # (m, 9)
+    hn = np.concatenate([ha[:, None], hp, hb[:, None]], axis=1)
+    pieces = (np.repeat(rows, 8), nodes[:, :-1].reshape(-1), nodes[:, 1:].reshape(-1),
+              hn[:, :-1].reshape(-1), hn[:, 1:].reshape(-1))
+    return pieces, (np.repeat(rows, 7), pts.reshape(-1), hp.reshape(-1))
 
 
 def _bisect_rows(g, rows: np.ndarray, a: np.ndarray, b: np.ndarray,
@@ -993,18 +1014,37 @@ def batch_verdicts(lb: LoopBatch, gain_margin_db: float = 6.0,
     sing = np.concatenate([ol_p, ol_z], axis=1)
     w = _grid(sing, lb.w_ref)
     h = lb.open_loop(1j * w)
-    F = w.shape[1]
-    iv = (np.repeat(np.arange(K), F - 1), w[:, :-1].reshape(-1), w[:, 1:].reshape(-1),
-          h[:, :-1].reshape(-1), h[:, 1:].reshape(-1))
-    extra_r, extra_x, extra_h = [], [], []
-    for _ in range(REFINE_PASSES):
-        *iv, er, ex, eh = _split(lb, *iv)
-        extra_r.append(er)
-        extra_x.append(ex)
-        extra_h.append(eh)
-    iv_r, iv_a, iv_b, iv_ha, iv_hb = iv
-    extra_r, extra_x = np.concatenate(extra_r), np.concatenate(extra_x)
-    extra_h = np.concatenate(extra_h)
+    # intervals where L turns or grows fast are split (twice): the coarse
+    # grid's smooth intervals, then the pieces, are tested as they are
+    rough = _rough_grid(w, h)
+    r0, c0 = np.nonzero(rough)
+    todo = (r0, w[r0, c0], w[r0, c0 + 1], h[r0, c0], h[r0, c0 + 1])
+    flat, extra = [], []
+    for k in range(REFINE_PASSES):
+        pieces, points = _subdivide(lb, *todo)
+        extra.append(points)
+        if k == REFINE_PASSES - 1:
+            flat.append(pieces)
+            break
+        again = _rough_flat(pieces[1], pieces[2], pieces[3], pieces[4])
+        flat.append(tuple(x[~again] for x in pieces))
+        todo = tuple(x[again] for x in pieces)
+    smooth = ~rough
+    extra_r = np.concatenate([e[0] for e in extra])
+    extra_x = np.concatenate([e[1] for e in extra])
+    extra_h = np.concatenate([e[2] for e in extra])
+
+    def changes(f):
+        """Intervals over which ``f(L)`` changes sign: (rows, a, b)."""
+        g = np.sign(f(h))
+        r, c = np.nonzero((g[:, :-1] * g[:, 1:] < 0) & smooth)
+        rows, lo_, hi_ = [r], [w[r, c]], [w[r, c + 1]]
+        for pr, pa, pb, pha, phb in flat:
+            sel = np.sign(f(pha)) * np.sign(f(phb)) < 0
+            rows.append(pr[sel])
+            lo_.append(pa[sel])
+            hi_.append(pb[sel])
+        return np.concatenate(rows), np.concatenate(lo_), np.concatenate(hi_)
 
     def mag_minus_1(rows, x):
         return np.abs(lb.open_loop(1j * x[:, None], rows)[:, 0]) - 1
@@ -1014,19 +1054,14 @@ def batch_verdicts(lb: LoopBatch, gain_margin_db: float = 6.0,
 
     with np.errstate(all="ignore"):
         # unit crossings
-        sel = np.nonzero(np.sign(np.abs(iv_ha) - 1) * np.sign(np.abs(iv_hb) - 1)
-                         < 0)[0]
-        r = iv_r[sel]
-        xu = _bisect_rows(mag_minus_1, r, iv_a[sel], iv_b[sel]) if len(r) else \
-            np.zeros(0)
+        r, ua, ub = changes(lambda v: np.abs(v) - 1)
+        xu = _bisect_rows(mag_minus_1, r, ua, ub) if len(r) else np.zeros(0)
         vu = lb.open_loop(1j * xu[:, None], r)[:, 0] if len(r) else np.zeros(0, complex)
         bu = _band_of(lo, hi, top, r, xu)
         pm_u = _wrap(180.0 + np.degrees(np.angle(vu)))
         # negative-real-axis crossings
-        sel = np.nonzero(np.sign(iv_ha.imag) * np.sign(iv_hb.imag) < 0)[0]
-        r2 = iv_r[sel]
-        xr = _bisect_rows(imag, r2, iv_a[sel], iv_b[sel]) if len(r2) else \
-            np.zeros(0)
+        r2, ra, rb = changes(lambda v: v.imag)
+        xr = _bisect_rows(imag, r2, ra, rb) if len(r2) else np.zeros(0)
         vr = lb.open_loop(1j * xr[:, None], r2)[:, 0] if len(r2) else \
             np.zeros(0, complex)
         keep = (vr.real < 0) & (np.abs(vr.imag) <= 1e-6 * np.abs(vr))
