@@ -255,3 +255,21 @@ def test_probability_estimates_converge(task) -> None:
     assert widths[-1] < widths[0]
     assert hi - lo == pytest.approx(widths[-1])
     assert not math.isnan(p)
+
+
+def test_single_process_run_imports_no_dask() -> None:
+    import subprocess
+    import sys
+
+    code = ("import sys\n"
+            "from booster_sym.cli import main\n"
+            "rc = main(['montecarlo', 'example', '--controller', 'example',\n"
+            "           '--dispersions', 'example', '--samples', '20', '--json'])\n"
+            "assert rc == 0, rc\n"
+            "bad = [m for m in sys.modules if m.split('.')[0] in "
+            "('dask', 'distributed')]\n"
+            "assert not bad, bad\n")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    doc = json.loads(res.stdout)
+    assert doc["workers"] is None and doc["samples"] == 20
