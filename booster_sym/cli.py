@@ -21,6 +21,9 @@ Sub-commands
     Write the relating functions (zeros, poles, gain) for other tools.
 ``locus [VEHICLE] --out DIR``
     Write the Fig. 4-style plot of every locus step.
+``locus VEHICLE --vary NAME --from A --to B [--controller CTRL] [--what W]``
+    The zeros (or closed-loop roots) traced versus any parameter, crossings
+    of the imaginary axis bisected (:mod:`booster_sym.paramlocus`).
 ``loop [VEHICLE] --controller CTRL [--level L] [--json] [--out DIR]``
     The closed loop: roots, stability, margins, per-mode verdicts
     (:mod:`booster_sym.cli_loop`).
@@ -160,6 +163,21 @@ def build_parser() -> argparse.ArgumentParser:
     lo.add_argument("--level", "--model", dest="level",
                     choices=("simplified", "approximate"),
                     default="simplified")
+    lo.add_argument("--vary", default=None, metavar="NAME",
+                    help="trace versus this parameter instead: a vehicle key "
+                         "(lambda_rg_2, omega_1, SR_rd ...), a controller's (S_oc, "
+                         "c2.pole_1, actuator.tau ...) or t over a profile")
+    lo.add_argument("--from", dest="lo", type=float, default=None, metavar="A")
+    lo.add_argument("--to", dest="hi", type=float, default=None, metavar="B")
+    lo.add_argument("--controller", default=None, metavar="CTRL",
+                    help="with --vary: the loop (needed for --what closed-loop; its "
+                         "c1/c3 enter the zeros)")
+    lo.add_argument("--what", choices=("zeros", "closed-loop"), default="zeros",
+                    help="with --vary: the zeros of (RF)_b or the closed-loop roots")
+    lo.add_argument("--points", type=int, default=41, metavar="N",
+                    help="with --vary: initial uniform values (refined)")
+    lo.add_argument("--json", action="store_true",
+                    help="with --vary: print one JSON object")
     from booster_sym import cli_loop
 
     cli_loop.add_parser(sub, _VEHICLE_HELP)
@@ -454,6 +472,12 @@ def _locus(args: argparse.Namespace) -> int:
     from booster_sym.model import BoosterModel
     from booster_sym.plots import write_locus_plots
 
+    if args.vary is not None:
+        return _parameter_locus(args)
+    for flag, value in (("--from", args.lo), ("--to", args.hi), ("--json", args.json),
+                        ("--controller", args.controller)):
+        if value not in (None, False):
+            raise _InputError(flag, "only with --vary")
     vehicle = _vehicle(args.vehicle)
     if vehicle.n_modes == 0:
         raise _InputError("modes", f"{vehicle.path} has no bending modes to add")
@@ -463,6 +487,104 @@ def _locus(args: argparse.Namespace) -> int:
                                vehicle.path):
         print(_shown(path))
     return EXIT_OK
+
+
+def _parameter_locus(args: argparse.Namespace) -> int:
+    """``locus --vary NAME --from A --to B``: a locus versus any parameter."""
+    import math
+
+    from booster_sym.paramlocus import (
+        controller_parameters,
+        parameter_locus,
+        write_locus_plot,
+    )
+
+    for flag, value in (("--from", args.lo), ("--to", args.hi)):
+        if value is None:
+            raise _InputError(flag, "needed with --vary")
+        if not math.isfinite(value):
+            raise _InputError(flag, f"must be finite, got {value!r}")
+    if args.lo == args.hi:
+        raise _InputError("--to", "must differ from --from")
+    if not 2 <= args.points <= 2000:
+        raise _InputError("--points", f"must be 2 ... 2000, got {args.points}")
+    controller = None
+    if args.controller is not None:
+        from booster_sym.controller import find_controller
+
+        controller = _with_warnings(lambda: find_controller(args.controller))
+    if args.what == "closed-loop" and controller is None:
+        raise _InputError("--what", "closed-loop needs --controller")
+    profile, vehicle = None, None
+    from booster_sym.cli_montecarlo import _is_profile
+
+    if args.vary == "t":
+        if args.vehicle is None or not _is_profile(args.vehicle):
+            raise _InputError("--vary", "t needs a flight profile (a .csv, a TOML "
+                              "with [[rows]] or a shipped profile) as the source")
+        from booster_sym.profile import find_profile
+
+        profile = _with_warnings(lambda: find_profile(args.vehicle))
+        lo_t, hi_t = float(profile.times[0]), float(profile.times[-1])
+        for flag, value in (("--from", args.lo), ("--to", args.hi)):
+            if not lo_t <= value <= hi_t:
+                raise _InputError(flag, f"t = {value:g} is outside the profile "
+                                  f"({lo_t:g} ... {hi_t:g} s)")
+        where = profile.path
+    else:
+        vehicle = _vehicle(args.vehicle)
+        where = vehicle.path
+        valid = list(vehicle.values()) + (list(controller_parameters(controller))
+                                          if controller is not None else [])
+        if args.vary not in valid and not (controller is not None
+                                           and args.vary.startswith("c")):
+            from booster_sym.vehicle import _suggestion
+
+            raise _InputError("--vary", f"unknown parameter {args.vary!r}"
+                              + _suggestion(args.vary, valid, "parameters"))
+    try:
+        locus = _with_warnings(lambda: parameter_locus(
+            vehicle, args.vary, args.lo, args.hi, controller=controller,
+            what=args.what, level=args.level, points=args.points, profile=profile),
+            where)
+    except (KeyError, IndexError):
+        raise _InputError("--vary", f"unknown parameter {args.vary!r}") from None
+    from pathlib import Path
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    safe = "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in args.vary)
+    files = []
+    try:
+        files.append(write_locus_plot(locus, out / f"locus_{safe}.png"))
+    except ImportError:
+        pass
+    if args.json:
+        _emit(_json(locus.to_json()))
+    else:
+        _emit(_parameter_locus_text(locus))
+    for f in files:
+        print(f"booster-sym: wrote {_shown(f)}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _parameter_locus_text(locus) -> str:
+    what = "zeros of (RF)_b[delta; delta_c'']" if locus.what == "zeros" else \
+        "closed-loop roots"
+    nominal = "" if locus.nominal is None else f" (nominal {locus.nominal:.6g})"
+    lines = [f"{what} versus {locus.parameter}{nominal}: {len(locus.values)} values "
+             f"from {locus.values[0]:.6g} to {locus.values[-1]:.6g}, "
+             f"{locus.branches.shape[1]} branches"]
+    if not locus.crossings:
+        lines.append("no branch crosses the imaginary axis in this range")
+    for c in locus.crossings:
+        lines.append(f"  crosses the imaginary axis {c.direction} at "
+                     f"{locus.parameter} = {c.value:.8g}: p = {c.root.imag:+.6g}j")
+    for c in locus.meetings:
+        lines.append(f"  a pair {'leaves' if c.direction == 'leaves' else 'arrives on'}"
+                     f" the real axis at {locus.parameter} = {c.value:.8g}: "
+                     f"p = {c.root.real:.6g}")
+    return "\n".join(lines)
 
 
 class _InputError(Exception):

@@ -247,8 +247,9 @@ class NumericModel:
             shape = np.broadcast_shapes(*(np.shape(x) for x in b))
             rigid = {k: np.broadcast_to(np.asarray(x, dtype=float), shape)[()]
                      for k, x in zip(c.rigid_outputs, r, strict=True)}
-            mshape = np.broadcast_shapes(*(np.shape(x) for x in m),
-                                         *((1,) + s for s in map(np.shape, b)))
+            mshape = (np.broadcast_shapes(*(np.shape(x) for x in m),
+                                          *((1,) + s for s in map(np.shape, b)))
+                      if n else (0,) + shape)  # no modes: (0, batch)
             out = c.mode(*b, *m) if n else [np.zeros(mshape)] * len(c.mode_outputs)
             modes = {k: np.broadcast_to(np.asarray(x, dtype=float), mshape)
                      for k, x in zip(c.mode_outputs, out, strict=True)}
