@@ -34,6 +34,9 @@ Sub-commands
     Derivatives of every zero and margin with respect to the vehicle's
     parameters, from the symbolic expressions, ranked
     (:mod:`booster_sym.cli_sensitivity`).
+``placement VEHICLE --controller CTRL [--rate-stations A:B] [--blend XA,XB]``
+    Verdicts and margins over a grid of gyro stations from the mode-shape
+    tables (:mod:`booster_sym.cli_placement`).
 ``montecarlo VEHICLE|PROFILE --controller CTRL --dispersions FILE --samples N``
     The closed loop under dispersions, here or on Dask (``--workers K`` /
     ``--scheduler ADDRESS``) (:mod:`booster_sym.cli_montecarlo`).
@@ -190,6 +193,9 @@ def build_parser() -> argparse.ArgumentParser:
     from booster_sym import cli_sensitivity
 
     cli_sensitivity.add_parser(sub, _VEHICLE_HELP)
+    from booster_sym import cli_placement
+
+    cli_placement.add_parser(sub, _VEHICLE_HELP)
     ca = sub.add_parser("cache", help="the disk cache of compiled models")
     ca.add_argument("action", choices=("info", "clear"),
                     help="info: directory and entries; clear: remove every entry")
@@ -595,7 +601,8 @@ class _InputError(Exception):
 _OUTPUTS = {"export": ("out", "--out"), "report": ("out", "--out"),
             "locus": ("out", "--out"), "latex": ("out", "--out"),
             "compare": ("plot", "--plot"), "loop": ("out", "--out"),
-            "sweep": ("out", "--out"), "montecarlo": ("out", "--out")}
+            "sweep": ("out", "--out"), "montecarlo": ("out", "--out"),
+            "placement": ("out", "--out")}
 """The output-path argument of each command: (attribute, option)."""
 
 
@@ -679,6 +686,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             vehicle = _vehicle(args.vehicle)
             return cli_sensitivity.run(args, vehicle, _with_warnings, _emit, _json)
+        if args.command == "placement":
+            from booster_sym import cli_placement
+
+            return cli_placement.run(args, _with_warnings, _emit, _json)
         if args.command == "montecarlo":
             from booster_sym import cli_montecarlo
 
