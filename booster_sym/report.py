@@ -246,12 +246,20 @@ def steps_json(steps: list) -> list[dict]:
              "zeros": [_pair(c) for c in s.zeros]} for s in steps]
 
 
-def _notes(f: Fig2Values, steps: list) -> list[str]:
-    """The document's warnings: the Fig. 2 cases, then the locus steps' cases."""
+def _notes(f: Fig2Values, steps: list, zeros=None) -> list[str]:
+    """The document's warnings: the Fig. 2 cases, the locus steps', the zeros'."""
     out = list(f.warnings)
     for s in steps:
         out += [n for n in s.notes if n not in out]
+    out += [n for n in getattr(zeros, "notes", ()) if n not in out]
     return out
+
+
+def _max_residual(z) -> float | None:
+    """The largest backward error of the zeros; None where there is no zero set."""
+    if getattr(z, "identically_zero", False):
+        return None
+    return float(z.residuals.max(initial=0.0))
 
 
 def analyze_json(vehicle, model: str = "simplified",
@@ -302,12 +310,12 @@ def analyze_json(vehicle, model: str = "simplified",
         "nozzle_poles": [_pair(z) for z in f.nozzle_poles],
         "zeros": z.pairs(),
         "zeros_method": z.method,
-        "zeros_max_residual": float(z.residuals.max(initial=0.0)),
+        "zeros_max_residual": _max_residual(z),
         **_bounds("zeros", z),
         "zeros_at_infinity": z.infinite,
         "steps": steps_json(steps),
         "table1": _table1(bm),
-        "warnings": _notes(f, steps),
+        "warnings": _notes(f, steps, z),
     }
     return strict_json(doc)
 

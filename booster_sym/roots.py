@@ -53,11 +53,19 @@ iteration on ``R`` and ``R^*``, :func:`_null_vectors`)::
   accurate to the componentwise term below, hence the larger of the two.
 * ``gamma |u|^T |R|(|s|) |v| / |u^* R' v|``: the uncertainty of the data,
   every entry of ``R(s)`` taken as uncertain by ``gamma`` =
-  :data:`COEFFICIENT_RTOL` of its magnitude (the compiled Fig. 2 arithmetic,
-  the scaling by ``omega_ref``, the evaluation at ``s``); this is the
-  componentwise condition number of a polynomial eigenvalue (Tisseur 2000)
-  and dominates for well-converged zeros, where ``sigma_min`` is at rounding
-  level.
+  :data:`COEFFICIENT_RTOL` of its rounding scale (the compiled Fig. 2
+  arithmetic, the scaling by ``omega_ref``, the evaluation at ``s``); this is
+  the componentwise condition number of a polynomial eigenvalue (Tisseur
+  2000) and dominates for well-converged zeros, where ``sigma_min`` is at
+  rounding level. The rounding scale of an entry is its magnitude plus
+  ``1/gamma`` times the error bound of the arithmetic that formed it
+  (:func:`rosenbrock_scale`, a running error analysis with each operation's
+  rounding found exactly): ``a_bar_i omega_i^2`` one ulp from 0 is formed by
+  cancellation, and its error is ``eps omega_i^2``, not ``eps`` of itself;
+  an entry that cancels exactly (binary data) has no error, and one that is
+  exactly 0 for the vehicle's numbers scale 0. Near a multiple zero the
+  first-order bound fails; there the cluster is bounded from the Taylor
+  coefficients of the expanded numerator (:func:`_cluster_bounds`).
 * :data:`BOUND_SAFETY` covers the second-order terms and ``u``, ``v``
   standing in for ``y``, ``x``.
 
@@ -70,6 +78,15 @@ double pole of A-1 without aerodynamics) is exact: value 0, bound 0
 ``tests/test_root_bounds.py`` checks that it contains the error against
 independent 60-digit routes on a few hundred random vehicles, with at least
 a factor 2 to spare (typically a few hundred).
+
+**Self-check.** For a whole vehicle :func:`zeros` also expands ``det R`` with
+the rounding scale of each coefficient (:func:`_numerator_degree`): where
+every coefficient vanishes to working precision, or the pencil has fewer
+finite zeros than the degree the data resolve (zeros beyond
+:data:`INFINITE` ``omega_ref``, at the corners of the numeric domain), the
+vehicle goes to :func:`zeros_mpmath` with a named warning; where the
+numerator vanishes there too, ``(RF)_b`` is identically zero and there is no
+zero set (:attr:`Zeros.identically_zero`).
 
 **Snapping.** The numerator is a real polynomial, so its zeros are real or
 exact conjugate pairs (:func:`snap_zeros`): each complex zero is paired with
@@ -85,10 +102,12 @@ lambda_ig_i``: the numerator is ``(1 + SR p) A(p^2)``).
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 import weakref
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import cached_property
 
 import numpy as np
@@ -102,7 +121,8 @@ release, a value dict with the Fig. 2 form given separately."""
 
 __all__ = ["Zeros", "zeros", "zeros_companion", "zeros_mpmath", "rosenbrock",
            "reference_frequency", "count_modes", "as_model", "Model",
-           "matrix_polynomial_roots", "scaled_system", "snap_zeros"]
+           "matrix_polynomial_roots", "scaled_system", "snap_zeros",
+           "rosenbrock_scale"]
 
 INFINITE = 1e7
 """Eigenvalues beyond ``INFINITE * omega_ref`` are taken as infinite."""
@@ -164,6 +184,15 @@ class Zeros:
         Absolute error bound of each zero (1/s), in the order of ``values``
         (module docstring); ``None`` where the route computed none (e.g.
         ``zeros(..., refine=False)``).
+    identically_zero : bool
+        The relating function vanishes identically (every ``p`` is a zero):
+        there is no zero set; ``values`` and ``residuals`` are empty,
+        ``infinite`` and ``error_bounds`` are ``None`` and :meth:`pairs` is
+        ``None`` (``null`` in JSON).
+    notes : tuple of str
+        The warnings issued with the result (``"{field}: {text}"``, as
+        :func:`booster_sym.numeric.warn_case`): a vehicle without a zero set,
+        zeros taken from the mpmath route (:data:`MPMATH_DPS`).
     ill_conditioned : bool
         Some bound exceeds :data:`ILL_CONDITIONED` relative (property).
     relative_error_bounds : numpy.ndarray or None
@@ -173,8 +202,10 @@ class Zeros:
     values: np.ndarray
     residuals: np.ndarray
     method: str
-    infinite: int = 0
+    infinite: int | None = 0
     error_bounds: np.ndarray | None = None
+    identically_zero: bool = False
+    notes: tuple[str, ...] = ()
 
     @property
     def relative_error_bounds(self) -> np.ndarray | None:
@@ -208,14 +239,17 @@ class Zeros:
         rel = self.relative_error_bounds
         return bool(rel is not None and np.any(rel > ILL_CONDITIONED))
 
-    def pairs(self) -> list[list[float]]:
+    def pairs(self) -> list[list[float]] | None:
         """``[[re, im], ...]`` for JSON.
 
         Returns
         -------
-        list of list of float
-            Real and imaginary part (rad/s) of each zero, in order.
+        list of list of float or None
+            Real and imaginary part (rad/s) of each zero, in order; ``None``
+            where there is no zero set (:attr:`identically_zero`).
         """
+        if self.identically_zero:
+            return None
         return [[float(z.real), float(z.imag)] for z in self.values]
 
 
@@ -284,6 +318,22 @@ class _System:
     R1: np.ndarray
     R2: np.ndarray
     omega_ref: float
+    scale: np.ndarray | None = None
+    """Shape ``(3, N, N)``: the rounding scale of each entry
+    (:func:`rosenbrock_scale`), scaled like the entries; ``None``: the
+    entries' own magnitudes."""
+
+    def magnitudes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``|R0|, |R1|, |R2|`` for the componentwise bound: the rounding scale.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            :attr:`scale` where it is known, else the entries' magnitudes.
+        """
+        if self.scale is None:
+            return np.abs(self.R0), np.abs(self.R1), np.abs(self.R2)
+        return self.scale[0], self.scale[1], self.scale[2]
 
     def at(self, s: complex) -> np.ndarray:
         return self.R0 + s * (self.R1 + s * self.R2)
@@ -318,6 +368,8 @@ class _Arrow:
     c: np.ndarray
     r: np.ndarray
     e: np.ndarray
+    magnitude: tuple[np.ndarray, ...] = ()
+    """The rounding scales of ``d, c, r, e`` (:meth:`_System.magnitudes`)."""
 
     @staticmethod
     def of(system: _System) -> _Arrow | None:
@@ -332,8 +384,11 @@ class _Arrow:
         off[:, k, k] = 0.0
         if np.any(off != 0):
             return None
+        S = np.stack(system.magnitudes())
         return _Arrow(lead[:, k, k].copy(), R[:, :-1, -1].copy(),
-                      R[:, -1, :-1].copy(), R[:, -1, -1].copy())
+                      R[:, -1, :-1].copy(), R[:, -1, -1].copy(),
+                      (S[:, k, k].copy(), S[:, :-1, -1].copy(),
+                       S[:, -1, :-1].copy(), S[:, -1, -1].copy()))
 
     def _at(self, s: complex) -> tuple[np.ndarray, np.ndarray, np.ndarray, complex]:
         """``d, c, r, e`` at ``s``."""
@@ -439,19 +494,24 @@ class _Arrow:
 
     def bound_terms(self, s: complex, u: np.ndarray, v: np.ndarray
                     ) -> tuple[complex, complex, float]:
-        """``(u^* R v, u^* R' v, |u|^T (|R0| + |s| |R1| + |s|^2 |R2|) |v|)``."""
+        """``(u^* R v, u^* R' v, |u|^T (|R0| + |s| |R1| + |s|^2 |R2|) |v|)``.
+
+        ``|Rk|`` are the rounding scales (:attr:`magnitude`).
+        """
         parts, dparts = self._at(s), self._der(s)
         Rv = self._apply(parts, v)
         dRv = self._apply(dparts, v)
         a = abs(s)
         au, av = np.abs(u), np.abs(v)
+        md, mc, mr, me = self.magnitude or tuple(
+            np.abs(x) for x in (self.d, self.c, self.r, self.e))
         comp = 0.0
         for k in range(3):
             w = a ** k
-            comp += w * float(au[:-1] @ (np.abs(self.d[k]) * av[:-1])
-                              + (au[:-1] @ np.abs(self.c[k])) * av[-1]
-                              + au[-1] * (np.abs(self.r[k]) @ av[:-1])
-                              + au[-1] * abs(self.e[k]) * av[-1])
+            comp += w * float(au[:-1] @ (md[k] * av[:-1])
+                              + (au[:-1] @ mc[k]) * av[-1]
+                              + au[-1] * (mr[k] @ av[:-1])
+                              + au[-1] * me[k] * av[-1])
         return complex(np.vdot(u, Rv)), complex(np.vdot(u, dRv)), comp
 
     def log_derivative(self, s: complex) -> complex | None:
@@ -495,10 +555,12 @@ def rosenbrock(model: Model, modes: Sequence[int] | None = None,
     _System
         The matrix polynomial ``R(s) = R0 + R1 s + R2 s^2`` in the
         dimensionless ``s = p/omega_ref`` (:func:`scaled_system`), with its
-        ``omega_ref`` (rad/s).
+        ``omega_ref`` (rad/s) and the rounding scale of its entries
+        (:func:`rosenbrock_scale`).
     """
     m = as_model(model, form)
-    return scaled_system(rosenbrock_raw(m, modes, gains), m.reference_frequency())
+    return scaled_system(rosenbrock_raw(m, modes, gains), m.reference_frequency(),
+                         rosenbrock_scale(m, modes, gains))
 
 
 def transfer(model: Model, pv: complex, form: str | None = None) -> complex:
@@ -579,7 +641,194 @@ def rosenbrock_raw(model: Model, modes: Sequence[int] | None = None,
     return R
 
 
-def scaled_system(R: np.ndarray, omega_ref: float) -> _System:
+def _exact_error(exact: Fraction, v: float) -> float:
+    """``|exact - v|`` as a float, rounded up a little (``inf``: ``v`` not finite)."""
+    if not np.isfinite(v):
+        return np.inf
+    return float(abs(exact - Fraction(float(v)))) * (1 + 4 * EPS)
+
+
+class _Rounding:
+    """A float and a bound on its rounding error (running error analysis).
+
+    ``v`` is computed as in floating point from the vehicle's numbers (taken
+    as exact: they are the data); ``e`` bounds ``|v - exact|`` to first order:
+    each operation adds the propagated errors of its operands and its own
+    rounding error, found exactly (:class:`fractions.Fraction`), so that an
+    operation that happens to be exact adds nothing. Where ``v`` is formed by
+    cancellation (``a_bar_i omega_i^2 = omega_i^2 - T phi_gi lambda_gi/m``
+    one ulp from 0) ``e`` is of the size of ``eps`` times the terms, not of
+    the rounded result; where the data cancel exactly (``l_g m + l_n m_n =
+    0`` in binary) it is 0. The generated Fig. 2 code is plain arithmetic
+    (:mod:`booster_sym.compiled`), so it runs on these.
+    """
+
+    __slots__ = ("v", "e")
+
+    def __init__(self, v: float, e: float = 0.0) -> None:
+        self.v = np.float64(v)
+        self.e = np.float64(e)
+
+    @staticmethod
+    def of(y: object) -> _Rounding:
+        """``y`` itself, or a number (exact) as a ``_Rounding``."""
+        return y if isinstance(y, _Rounding) else _Rounding(float(y))
+
+    def _sum(self, y: _Rounding, sign: int) -> _Rounding:
+        v = self.v + sign * y.v
+        local = (_exact_error(Fraction(float(self.v)) + sign * Fraction(float(y.v)), v)
+                 if np.isfinite(self.v) and np.isfinite(y.v) else np.inf)
+        return _Rounding(v, self.e + y.e + local)
+
+    def __add__(self, y: object) -> _Rounding:
+        return self._sum(_Rounding.of(y), 1)
+
+    __radd__ = __add__
+
+    def __sub__(self, y: object) -> _Rounding:
+        return self._sum(_Rounding.of(y), -1)
+
+    def __rsub__(self, y: object) -> _Rounding:
+        return _Rounding.of(y)._sum(self, -1)
+
+    def __mul__(self, y: object) -> _Rounding:
+        y = _Rounding.of(y)
+        v = self.v * y.v
+        local = (_exact_error(Fraction(float(self.v)) * Fraction(float(y.v)), v)
+                 if np.isfinite(self.v) and np.isfinite(y.v) else np.inf)
+        return _Rounding(v, np.abs(self.v) * y.e + np.abs(y.v) * self.e
+                         + self.e * y.e + local)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, y: object) -> _Rounding:
+        y = _Rounding.of(y)
+        q = self.v / y.v
+        b = np.abs(y.v)
+        if not (b > y.e and np.isfinite(self.v) and np.isfinite(b)):
+            return _Rounding(q, np.inf)
+        local = _exact_error(Fraction(float(self.v)) / Fraction(float(y.v)), q)
+        return _Rounding(q, (self.e + np.abs(q) * y.e) / (b - y.e) + local)
+
+    def __rtruediv__(self, y: object) -> _Rounding:
+        return _Rounding.of(y) / self
+
+    def __pow__(self, k: object) -> _Rounding:
+        k = int(k)
+        if k < 0:
+            return 1 / self ** (-k)
+        out = _Rounding(1.0)
+        for _ in range(k):
+            out = out * self
+        return out
+
+    def __neg__(self) -> _Rounding:
+        return _Rounding(-self.v, self.e)
+
+    def __pos__(self) -> _Rounding:
+        return self
+
+
+def _rounding_error(x: object) -> float:
+    """The error bound of a compiled output (0 for a constant)."""
+    return float(x.e) if isinstance(x, _Rounding) else 0.0
+
+
+_PATH_ERRORS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+"""Per model: the error bounds of its path coefficients (:func:`_path_errors`)."""
+
+
+def _path_errors(m: BoosterModel) -> tuple[dict[str, float], list[dict[str, float]]]:
+    """Error bounds of the rigid and per-mode path coefficients of one vehicle.
+
+    The compiled Fig. 2 arithmetic run on :class:`_Rounding` numbers; once
+    per model (its values never change).
+    """
+    from booster_sym.compiled import fig2
+    from booster_sym.vehicle import mode_key
+
+    known = _PATH_ERRORS.get(m)
+    if known is not None:
+        return known
+    vals = m.values()
+    compiled = fig2(m.form)
+    with np.errstate(all="ignore"):
+        booster = [_Rounding(vals[k]) for k in compiled.booster_arguments]
+        out = dict(zip(compiled.rigid_outputs, compiled.rigid(*booster), strict=True))
+        rigid = {k: _rounding_error(out[k])
+                 for k in ("rigid_den0", "rigid_num0", "rigid_num1", "rigid_num2")}
+        modes = []
+        for i in range(1, m.n_modes + 1):
+            args = [_Rounding(vals[mode_key(k, i)]) for k in compiled.mode_arguments]
+            out = dict(zip(compiled.mode_outputs, compiled.mode(*booster, *args),
+                           strict=True))
+            modes.append({f"{a}{k}": _rounding_error(out[f"{a}{k}"])
+                          for a in ("num", "den") for k in range(3)})
+    _PATH_ERRORS[m] = (rigid, modes)
+    return rigid, modes
+
+
+def rosenbrock_scale(model: Model, modes: Sequence[int] | None = None,
+                     gains: Mapping[int, float] | None = None,
+                     form: str | None = None) -> np.ndarray:
+    """The rounding scale of each entry of :func:`rosenbrock_raw`, shape (3, N, N).
+
+    ``|R| + E/gamma``: the entry's magnitude (the rounding of the scaling by
+    ``omega_ref`` and of the evaluation at ``s``) plus ``1/gamma`` times the
+    error bound ``E`` of the compiled Fig. 2 arithmetic that formed it
+    (:class:`_Rounding`), ``gamma`` = :data:`COEFFICIENT_RTOL`, so that the
+    componentwise bound, which takes every entry as uncertain by ``gamma`` of
+    this scale (module docstring), covers both. Some path coefficients are
+    formed by cancellation (``a_bar_i omega_i^2`` where ``a_bar_i`` is near
+    0, ``S_theta`` where ``l_g m + l_n m_n`` nearly cancels): their error is
+    a fraction ``eps`` of the terms, not of the rounded result. The scale is
+    0 only where the entry is exactly 0 for the vehicle's numbers (a
+    structural zero, :func:`_structural_origin`); where ``E`` is not finite
+    (an intermediate overflow) the magnitude alone.
+
+    Parameters
+    ----------
+    model : BoosterModel or mapping
+        One vehicle (simplified or approximate level), or its value dict.
+    modes : sequence of int, optional
+        Modes included (default all).
+    gains : mapping of int to float, optional
+        Multiplier of a mode's forcing, by mode number; default 1.
+    form : {"exact", "approx"}, optional
+        Fig. 2 form of a value dict.
+
+    Returns
+    -------
+    numpy.ndarray
+        Nonnegative, the pattern of :func:`rosenbrock_raw` (and the entries
+        that round to 0 without being 0), in physical units.
+    """
+    m = as_model(model, form)
+    R = rosenbrock_raw(m, modes, gains)
+    A = np.abs(R)
+    if m.batch:
+        return A
+    n = m.n_modes
+    modes = list(range(1, n + 1)) if modes is None else list(modes)
+    gains = gains or {}
+    rigid, paths = _path_errors(m)
+    E = np.zeros_like(R)
+    out = len(modes) + 1
+    E[2, 0, 0] = rigid["rigid_den0"]
+    for k in range(3):
+        E[k, 0, out] = rigid[f"rigid_num{k}"]
+    for col, i in enumerate(modes, start=1):
+        g = abs(float(gains.get(i, 1.0)))
+        for k in range(3):
+            E[k, col, col] = paths[i - 1][f"den{k}"]
+            E[k, col, out] = g * paths[i - 1][f"num{k}"]
+    with np.errstate(all="ignore"):
+        S = A + E / COEFFICIENT_RTOL
+    return np.where(np.isfinite(S), S, A)
+
+
+def scaled_system(R: np.ndarray, omega_ref: float,
+                  scale: np.ndarray | None = None) -> _System:
     """Make ``R[0] + R[1] p + R[2] p^2`` dimensionless and equilibrate it.
 
     ``p = omega_ref s``; then rows and columns are scaled by powers of two
@@ -595,6 +844,9 @@ def scaled_system(R: np.ndarray, omega_ref: float) -> _System:
         Coefficient matrices of ``p^0, p^1, p^2`` (constant first).
     omega_ref : float
         Frequency scale (rad/s).
+    scale : array_like of shape (3, N, N), optional
+        The rounding scale of each entry of ``R`` (:func:`rosenbrock_scale`),
+        scaled alike; default the entries' magnitudes.
 
     Returns
     -------
@@ -608,8 +860,16 @@ def scaled_system(R: np.ndarray, omega_ref: float) -> _System:
     rows, cols = _equilibration(np.abs(R).max(axis=0))
     # 2^(x_i + y_j) in one exact step: a row's and a column's exponent may
     # each be out of the float range where their sum is not
-    R = np.ldexp(R, (rows[:, None] + cols[None, :]).astype(np.int64)[None])
-    return _System(R[0], R[1], R[2], omega_ref)
+    exponents = (rows[:, None] + cols[None, :]).astype(np.int64)[None]
+    R = np.ldexp(R, exponents)
+    S = None
+    if scale is not None:
+        S = np.array(scale, dtype=float)
+        S[1] *= omega_ref
+        S[2] *= omega_ref * omega_ref
+        S = np.maximum(np.ldexp(S, exponents), np.abs(R))
+        S = np.where(np.isfinite(S), S, np.abs(R))
+    return _System(R[0], R[1], R[2], omega_ref, S)
 
 
 NEGLIGIBLE = 100.0
@@ -681,6 +941,60 @@ split evenly between its row and column), and the solve's rounding would
 decide them either way."""
 
 
+SPREAD = 16.0
+"""A kept entry that the Curtis-Reid scaling leaves more than ``2^SPREAD``
+below 1 is tried as a negligible coupling on a cycle of the pattern
+(:func:`_drop_on_cycles`)."""
+
+MAX_TRIALS = 8
+"""At most this many entries are tried by :func:`_drop_on_cycles`."""
+
+
+def _drop_on_cycles(a: np.ndarray, keep: np.ndarray, x: np.ndarray, y: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Negligible couplings on a cycle of the pattern, left out of the scaling.
+
+    On a cycle of the nonzero pattern the least squares cannot bring every
+    entry to 1: their product is fixed, and its defect is shared out over the
+    cycle. A coupling of ``1e-100`` on a cycle of six entries (a mode sensed
+    at ``lambda_rg = 1e-100``: the gyro row, the rigid and modal columns)
+    ends up ``2^-55`` below 1 and drags the other five ``2^55`` away from 1,
+    so that the pencil loses the rigid-body pair ``+-j omega_z0`` to
+    infinity; :data:`NEGLIGIBLE` alone never drops it. Each entry left more
+    than ``2^SPREAD`` below 1 (the lowest first, at most :data:`MAX_TRIALS`)
+    is therefore tried: it is negligible, and stays out, if the scaling
+    solved without it leaves it more than ``2^NEGLIGIBLE`` below 1; else it
+    is kept and the trials end. The test depends only on the cycle products,
+    so that the dropped set is unit-free like the scaling.
+
+    Parameters
+    ----------
+    a : numpy.ndarray
+        ``log2`` of the magnitudes (0 where there is no entry).
+    keep : numpy.ndarray of bool
+        The entries in the least squares so far.
+    x, y : numpy.ndarray
+        Their Curtis-Reid solution (:func:`_curtis_reid`).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(x, y, keep)`` with the negligible entries left out.
+    """
+    for _ in range(MAX_TRIALS):
+        res = np.where(keep, a + x[:, None] + y[None, :], np.inf)
+        k = np.unravel_index(int(np.argmin(res)), res.shape)
+        if not res[k] < -SPREAD:
+            break
+        trial = keep.copy()
+        trial[k] = False
+        xt, yt = _curtis_reid(a, trial)
+        if not a[k] + xt[k[0]] + yt[k[1]] < -NEGLIGIBLE:
+            break
+        keep, x, y = trial, xt, yt
+    return x, y, keep
+
+
 def _to_integers(x: np.ndarray) -> np.ndarray:
     """Exponents rounded to integers, away from the ties at ``k + 0.5``."""
     return np.floor(x + 0.5 + ROUNDING_OFFSET)
@@ -717,6 +1031,7 @@ def _equilibration(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
                 if not low.any():
                     break
                 keep = keep & ~low
+            x, y, keep = _drop_on_cycles(a, keep, x, y)
             x, y = _to_integers(x), _to_integers(y)
             scaled = np.where(nz, a + x[:, None] + y[None, :], 0.0)
             if np.all(np.isfinite(scaled)) and np.abs(scaled).max() <= MAX_BINADES:
@@ -1025,10 +1340,13 @@ def _structural_origin(system: _System) -> int:
     factor ``s^l`` into ``det R(s)`` (likewise rows); a componentwise
     perturbation (:data:`COEFFICIENT_RTOL`) keeps the zero entries zero, so
     that root stays exactly at the origin (e.g. the rigid-body double pole
-    of A-1 without aerodynamics). Returns the larger of the column and row
-    counts.
+    of A-1 without aerodynamics). An entry is structurally zero only where
+    its rounding scale is zero too (:meth:`_System.magnitudes`): ``l_g m +
+    l_n m_n`` that rounds to 0 from terms that do not cancel exactly is an
+    uncertain entry, not a zero one. Returns the larger of the column and
+    row counts.
     """
-    nz = np.stack([system.R0 != 0, system.R1 != 0, system.R2 != 0])
+    nz = np.stack(system.magnitudes()) != 0
     counts = []
     for axis in (1, 2):              # over rows (per column), over columns
         anyk = nz.any(axis=axis)     # (3, N): power k present in column/row
@@ -1057,8 +1375,7 @@ def _pencil_roots(system: _System, refine: bool = True, bounds: bool = False
     n_inf = int((~finite).sum())
     if not refine:
         return s, np.full(len(s), np.nan), n_inf, None
-    absR = (np.abs(system.R0), np.abs(system.R1), np.abs(system.R2)) if bounds \
-        else None
+    absR = system.magnitudes() if bounds else None
     partner = _conjugate_partners(s)
     refined, errs, bnd = s.copy(), np.empty(len(s)), np.full(len(s), np.nan)
     origin = np.zeros(len(s), dtype=bool)
@@ -1119,7 +1436,12 @@ def zeros(model: Model, modes: Sequence[int] | None = None,
         the arrays are the caller's own (a model's refined results are
         remembered, :data:`MEMO_SIZE`, and copied out); complex zeros are
         exact conjugate pairs, and zeros within their bound of the real or
-        imaginary axis lie on it exactly (:func:`snap_zeros`).
+        imaginary axis lie on it exactly (:func:`snap_zeros`). For the whole
+        vehicle (``modes``, ``gains`` not given) where the float route cannot
+        resolve the zeros, those of :func:`zeros_mpmath` (method
+        ``"mpmath-polyroots-<dps>"``), or no zero set where ``(RF)_b``
+        vanishes identically (:attr:`Zeros.identically_zero`), each with a
+        :class:`~booster_sym.numeric.ModelWarning` (:func:`_handed_over`).
     """
     m = as_model(model, form)
     if not refine or m is not model or MEMO_SIZE <= 0:
@@ -1147,25 +1469,273 @@ _MEMO: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 def _copy(z: Zeros) -> Zeros:
     """``z`` with its own arrays (a remembered result is never shared)."""
-    return Zeros(z.values.copy(), z.residuals.copy(), z.method, z.infinite,
-                 None if z.error_bounds is None else z.error_bounds.copy())
+    return dataclasses.replace(
+        z, values=z.values.copy(), residuals=z.residuals.copy(),
+        error_bounds=None if z.error_bounds is None else z.error_bounds.copy())
+
+
+MPMATH_DPS = 30
+"""Decimal digits of the mpmath route where :func:`zeros` hands a vehicle over
+to it (:func:`_numerator_degree`)."""
+
+VANISHES = 4.0
+"""A coefficient of the numerator is zero to working precision where it is
+below ``VANISHES N gamma`` times its rounding scale (``N`` the size of the
+Rosenbrock matrix, ``gamma`` = :data:`COEFFICIENT_RTOL`; each coefficient is
+a sum of products of ``N`` entries, each uncertain by ``gamma``)."""
+
+
+def _numerator_coefficients(system: _System
+                            ) -> tuple[np.ndarray, np.ndarray] | None:
+    """``det R(s)`` expanded (constant first), and each coefficient's rounding scale.
+
+    ``R`` bordered diagonal (:class:`_Arrow`): ``det R = e prod_k d_k -
+    sum_k r_k c_k prod_(j != k) d_j``, accumulated mode by mode (``P <- P
+    d_k``, ``A <- A d_k + r_k c_k P``: ``O(N^2)``) in the equilibrated,
+    dimensionless ``s``; the scale is the same sum of products on the
+    rounding scales of the entries (:meth:`_System.magnitudes`) with every
+    sign positive. Both are renormalized by one power of two per step (an
+    exact common factor: the roots and the ratio of a coefficient to its
+    scale do not change).
+
+    Returns
+    -------
+    tuple of numpy.ndarray or None
+        ``(coefficients, scales)``; ``None`` where ``R`` is not bordered
+        diagonal or the expansion leaves the float range.
+    """
+    arrow = _Arrow.of(system)
+    if arrow is None:
+        return None
+    md, mc, mr, me = arrow.magnitude
+    P, A = np.ones(1), np.zeros(1)
+    SP, SA = np.ones(1), np.zeros(1)
+    with np.errstate(all="ignore"):
+        for k in range(arrow.d.shape[1]):
+            rc = np.convolve(arrow.r[:, k], arrow.c[:, k])
+            src = np.convolve(mr[:, k], mc[:, k])
+            A = _padded_sum(np.convolve(A, arrow.d[:, k]), np.convolve(P, rc))
+            SA = _padded_sum(np.convolve(SA, md[:, k]), np.convolve(SP, src))
+            P = np.convolve(P, arrow.d[:, k])
+            SP = np.convolve(SP, md[:, k])
+            top = max(float(SP.max(initial=0.0)), float(SA.max(initial=0.0)))
+            if not (np.isfinite(top) and top > 0):
+                return None
+            shift = -np.frexp(top)[1]
+            P, A, SP, SA = (np.ldexp(x, shift) for x in (P, A, SP, SA))
+        c = _padded_sum(np.convolve(P, arrow.e), -A)
+        sc = _padded_sum(np.convolve(SP, me), SA)
+    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(sc))):
+        return None
+    return c, sc
+
+
+CLUSTER_RADIUS = 1e-3
+"""Roots within this of a root (relative, at least absolute in the
+dimensionless ``s``) form its cluster (:func:`_cluster_bounds`), as in
+:func:`zeros_mpmath`."""
+
+
+def _taylor(c: np.ndarray, x: complex | float, K: int) -> list:
+    """``N^(j)(x)/j!``, ``j = 0 .. K``, of ``sum_i c_i s^i`` (synthetic division)."""
+    a, out = list(c[::-1]), []
+    for _ in range(K + 1):
+        q, acc = [], 0.0 * x
+        for y in a:
+            acc = acc * x + y
+            q.append(acc)
+        out.append(q[-1] if q else 0.0 * x)
+        a = q[:-1]
+    return out
+
+
+def _cluster_bounds(system: _System, s: np.ndarray, bounds: np.ndarray
+                    ) -> np.ndarray:
+    """First-order bounds that fail in a cluster, replaced by the cluster's radius.
+
+    Near a multiple zero (two near-vanishing coefficients at once, such as
+    ``S_theta`` and ``a_bar_i`` both rounding to about 0, or identical
+    modes) the first-order bound of the module docstring is not an upper
+    bound: a perturbation ``delta`` of the data moves a ``K``-fold zero by
+    ``delta^(1/K)``, and the pencil may put such zeros at the origin with a
+    bound of 1e-20 where the reference has them at 1e-16. Where a bound is
+    at least :data:`CLUSTER` of the distance to the nearest other root (or
+    not finite), the ``K`` roots within :data:`CLUSTER_RADIUS` of it are
+    bounded together from the Taylor coefficients ``t_j`` of the expanded
+    numerator (:func:`_numerator_coefficients`) at their centre ``x``: the
+    perturbed ``sum_j t_j h^j`` keeps ``K`` roots in ``|h| < rho`` where
+    ``|t_K| rho^K`` beats the lower terms, each widened by its rounding
+    scale (the Taylor coefficients of the scale polynomial at ``|x|``, times
+    ``VANISHES N gamma``), as :func:`zeros_mpmath` does. A root's bound
+    becomes ``|s - x| + BOUND_SAFETY rho`` where that is larger.
+
+    Parameters
+    ----------
+    system : _System
+        The equilibrated Rosenbrock matrix.
+    s : numpy.ndarray
+        The roots (dimensionless).
+    bounds : numpy.ndarray
+        Their first-order bounds (dimensionless).
+
+    Returns
+    -------
+    numpy.ndarray
+        The bounds, widened in clusters.
+    """
+    s = np.asarray(s, dtype=complex)
+    b = np.array(bounds, dtype=float)
+    if len(s) < 2:
+        return b
+    d = np.abs(s[:, None] - s[None, :])
+    np.fill_diagonal(d, np.inf)
+    wide = ~(b < CLUSTER * d.min(axis=1))
+    if not wide.any():
+        return b
+    expanded = _numerator_coefficients(system)
+    if expanded is None:
+        return b
+    c, sc = expanded
+    tol = VANISHES * system.R0.shape[0] * COEFFICIENT_RTOL
+    with np.errstate(all="ignore"):
+        for k in np.flatnonzero(wide):
+            members = np.abs(s - s[k]) <= CLUSTER_RADIUS * max(abs(s[k]), 1.0)
+            K = int(members.sum())
+            if K < 2:
+                continue
+            x = complex(s[members].mean())
+            t = _taylor(c.astype(complex), x, K)
+            T = _taylor(sc, abs(x), K)
+            lead = abs(t[K]) - tol * T[K]
+            if not lead > 0:
+                continue
+            rho = max(((abs(t[j]) + tol * T[j]) / lead) ** (1.0 / (K - j))
+                      for j in range(K))
+            new = abs(s[k] - x) + BOUND_SAFETY * float(rho)
+            if np.isfinite(new):
+                b[k] = max(b[k], new) if np.isfinite(b[k]) else new
+    return b
+
+
+def _padded_sum(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a + b`` of two coefficient arrays (constant first) of any lengths."""
+    out = np.zeros(max(len(a), len(b)))
+    out[:len(a)] += a
+    out[:len(b)] += b
+    return out
+
+
+def _numerator_degree(system: _System) -> int | None:
+    """Degree of ``det R(s)`` as far as the data resolve it; ``-1``: none.
+
+    The highest coefficient of :func:`_numerator_coefficients` that does not
+    vanish against its rounding scale (:data:`VANISHES`): the number of
+    finite zeros the data give. ``-1`` where every coefficient vanishes
+    (the relating function is zero to working precision); ``None`` where it
+    cannot be told (no expansion).
+    """
+    expanded = _numerator_coefficients(system)
+    if expanded is None:
+        return None
+    c, sc = expanded
+    tol = VANISHES * system.R0.shape[0] * COEFFICIENT_RTOL
+    resolved = np.flatnonzero(np.abs(c) > tol * sc)
+    return int(resolved[-1]) if len(resolved) else -1
 
 
 def _zeros(m: BoosterModel, modes: Sequence[int] | None,
            gains: Mapping[int, float] | None, refine: bool) -> Zeros:
-    """:func:`zeros` of a model, not remembered."""
-    system = rosenbrock(m, modes, gains)
+    """:func:`zeros` of a model, not remembered.
+
+    For the whole vehicle (all modes, unit gains, refined) the float route
+    checks itself against the degree of the numerator that the data resolve
+    (:func:`_numerator_degree`): where every coefficient vanishes to
+    working precision, or where the pencil finds fewer finite zeros than the
+    degree says (zeros beyond :data:`INFINITE` times ``omega_ref``, lost to
+    the linearization's scaling), the vehicle is handed over to
+    :func:`zeros_mpmath` at :data:`MPMATH_DPS` digits, with a note
+    (:func:`_handed_over`).
+    """
+    # the rounding scale only where the bounds are computed
+    system = rosenbrock(m, modes, gains) if refine else scaled_system(
+        rosenbrock_raw(m, modes, gains), m.reference_frequency())
     s, errs, _, bounds = _pencil_roots(system, refine, refine)
     z = s * system.omega_ref
     if refine:
+        bounds = _cluster_bounds(system, s, bounds)
         bounds = _widen(z, bounds * system.omega_ref)
-        z = snap_zeros(z, bounds)
+        snapped = snap_zeros(z, bounds)
+        # the bound holds the unsnapped zero; the snapped one is that far more
+        bounds = bounds + np.abs(snapped - z)
+        z = snapped
     order = np.lexsort((z.real, np.round(z.imag, 12)))
     n = m.n_modes if modes is None else len(modes)
     # the linearization has 2(n+2) eigenvalues; 2n+3 finite at full degree
     deficit = max(0, 2 * n + 3 - len(z))
-    return Zeros(z[order], errs[order], "rosenbrock-pencil", deficit,
-                 None if bounds is None else bounds[order])
+    if refine and modes is None and not gains and not m.batch:
+        degree = _numerator_degree(system)
+    out = Zeros(z[order], errs[order], "rosenbrock-pencil", deficit,
+                None if bounds is None else bounds[order])
+    if refine and modes is None and not gains and not m.batch:
+        degree = _numerator_degree(system)
+        if degree is not None and (degree < 0 or len(z) < degree):
+            return _handed_over(m, degree, out)
+    return out
+
+
+def _handed_over(m: BoosterModel, degree: int, pencil: Zeros) -> Zeros:
+    """The zeros of ``m`` from :func:`zeros_mpmath`, where the float route fails.
+
+    ``degree < 0``: the numerator vanishes to float precision. If it
+    vanishes at :data:`MPMATH_DPS` digits too, ``(RF)_b`` is identically
+    zero (``S_theta = I_E = 0`` and no mode both forced and sensed): no zero
+    set (:attr:`Zeros.identically_zero`), a
+    :class:`~booster_sym.numeric.ModelWarning` on ``l_n`` (code
+    ``no-rigid-response``). Otherwise the ``pencil`` resolved fewer than
+    ``degree`` finite zeros: the mpmath zeros, a ``ModelWarning`` on
+    ``modes`` (code ``zeros-by-mpmath``); should mpmath fail too, the
+    pencil's zeros, with a ``ModelWarning`` that some are missing (code
+    ``zeros-missing``).
+
+    Parameters
+    ----------
+    m : BoosterModel
+        One vehicle.
+    degree : int
+        :func:`_numerator_degree` of its Rosenbrock matrix.
+    pencil : Zeros
+        The float route's answer.
+
+    Returns
+    -------
+    Zeros
+        With the warning in :attr:`Zeros.notes`.
+    """
+    from booster_sym.numeric import warn_case
+
+    notes: list[str] = []
+    found = len(pencil.values)
+    try:
+        out = zeros_mpmath(m, MPMATH_DPS)
+    except ArithmeticError as exc:
+        if "vanishes identically" not in str(exc):
+            warn_case(notes, "modes", "zeros-missing",
+                      f"the float64 route resolves {found} of the "
+                      f"{max(degree, 0)} finite zeros and mpmath failed "
+                      f"({exc}): zeros missing", stacklevel=5)
+            return dataclasses.replace(pencil, notes=tuple(notes))
+        warn_case(notes, "l_n", "no-rigid-response",
+                  "(RF)_b[delta; delta_c''] vanishes identically (S_theta = 0 "
+                  "and I_E = 0, no mode both forced and sensed): every p is a "
+                  "zero, there is no zero set (zeros null)", stacklevel=5)
+        return Zeros(np.zeros(0, dtype=complex), np.zeros(0), "rosenbrock-pencil",
+                     None, None, True, tuple(notes))
+    what = ("the numerator vanishes to float64 precision" if degree < 0 else
+            f"the float64 route resolves {found} of the {degree} finite zeros")
+    warn_case(notes, "modes", "zeros-by-mpmath",
+              f"{what}: the zeros are taken from mpmath at {MPMATH_DPS} digits "
+              f"({out.method})", stacklevel=5)
+    return dataclasses.replace(out, notes=tuple(notes))
 
 
 def _numerator_terms(model, lib, form=None):

@@ -68,7 +68,7 @@ from test_strict_json import CASES, one_mode_truth
 from booster_sym.cli import main
 from booster_sym.export import load_export
 from booster_sym.model import BoosterModel
-from booster_sym.roots import zeros_mpmath
+from booster_sym.roots import zeros, zeros_mpmath
 from booster_sym.vehicle import (
     VehicleError,
     VehicleWarning,
@@ -260,7 +260,9 @@ def _match(a: list[complex], b: list[complex]) -> list[tuple[complex, complex]]:
 def test_precision_answers_at_every_boundary(capsys, path: Path) -> None:
     """analyze --precision answers where the float route does (a_bar = 0,
     S_theta = 0, l_i = 0, I_E = 0, not sensed, coincident modes ...), the same
-    zeros within the two routes' error bounds, the same warnings."""
+    zeros within the two routes' error bounds, the same warnings; where the
+    float route finds no zero set ((RF)_b = 0: zeros null), --precision
+    refuses it on one line, for the same reason."""
     bug = manifest(path).get("known_bug")
     code, out, err = run_cli(["analyze", path, "--json"], capsys)
     if code == 1 and bug and "exit 1" in bug:
@@ -269,8 +271,14 @@ def test_precision_answers_at_every_boundary(capsys, path: Path) -> None:
     ref = strict_loads(out)
     code, out, err2 = run_cli(["analyze", path, "--json", "--precision", "30"],
                               capsys)
-    if code == 2 and bug and "vanishes identically" in err2:
-        pytest.xfail(bug)
+    if ref["zeros"] is None:
+        assert ref["zeros_error_bound"] is None and ref["zeros_at_infinity"] is None
+        assert "vanishes identically" in err
+        last = err2.strip().splitlines()[-1]
+        assert code == 2 and out == "", err2
+        assert last.startswith("booster-sym: error: --precision: ") and (
+            "vanishes identically" in last), err2
+        return
     assert code == 0, err2
     doc = strict_loads(out)
     assert doc["zeros_method"] == "mpmath-polyroots-30"
@@ -362,16 +370,18 @@ def test_zeros_mpmath_in_the_corners_of_the_box(seed: int) -> None:
                                   "tiny_smallest_normal_all.toml"])
 def test_zeros_mpmath_with_tiny_numbers_is_the_reference(name: str) -> None:
     """Fields without a lower bound at 1e-100 .. 2.2e-308: the mpmath route
-    keeps every finite zero of the 60-digit reference (the float route loses
-    the rigid-body pair of sensed_tiny.toml: its known_bug)."""
+    and the float route keep every finite zero of the 60-digit reference
+    (the float route once lost the rigid-body pair +-j omega_z0 of
+    sensed_tiny.toml to infinity, unflagged: its scaling spread the 1e-100
+    coupling over a cycle of the Rosenbrock matrix)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", VehicleWarning)
         values = load_vehicle(HOSTILE_DIR / name).values()
     ref = [complex(z) for z in reference_zeros(values, dps=60)]
-    zs = zeros_mpmath(values, 30)
-    assert len(zs.values) == len(ref) == 5
-    for z, r in _match(list(zs.values), ref):
-        assert abs(z - r) <= zs.error_bounds[list(zs.values).index(z)], (z, r)
+    for zs in (zeros_mpmath(values, 30), zeros(values)):
+        assert len(zs.values) == len(ref) == 5 and zs.infinite == 0, zs.method
+        for z, r in _match(list(zs.values), ref):
+            assert abs(z - r) <= zs.error_bounds[list(zs.values).index(z)], (z, r)
 
 
 def test_zeros_mpmath_bounds_a_multiple_zero() -> None:
