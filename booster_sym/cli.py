@@ -705,7 +705,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         # e.g. scipy's "array must not contain infs or NaNs", said on one line
         from booster_sym.vehicle import _one_line
 
-        where = getattr(args, "vehicle", None) or "<built-in:example>"
+        where = (getattr(args, "vehicle", None) or getattr(args, "source", None)
+                 or getattr(args, "profile", None) or "<built-in:example>")
         print(f"booster-sym: error: {_one_line(where)}: the float64 route failed "
               f"({type(err).__name__}: {_one_line(str(err))}); please report it",
               file=sys.stderr)

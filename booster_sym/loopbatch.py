@@ -431,9 +431,14 @@ class LoopBatch:
         -------
         numpy.ndarray
         """
-        if self.c1.is_unity and self.c3.is_unity:
-            return np.asarray(self.model.zeros(), dtype=complex).reshape(self.size, -1)
         from booster_sym.sweep import closed_loop_eigenvalues
+
+        if self.c1.is_unity and self.c3.is_unity:
+            try:
+                return np.asarray(self.model.zeros(), dtype=complex).reshape(
+                    self.size, -1)
+            except ValueError:  # a degenerate row (S_theta = 0 ...): the pencil
+                pass
 
         return closed_loop_eigenvalues(self.rosenbrock_B1(), self.w_ref)
 
@@ -545,13 +550,23 @@ _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
 
 @numba.njit(**_JIT)
+def _div(a: complex, b: complex) -> complex:
+    """``a / b``, infinite (or nan) at ``b = 0`` as numpy's, not an exception."""
+    if b.real == 0.0 and b.imag == 0.0:
+        if a.real == 0.0 and a.imag == 0.0:
+            return complex(np.nan, np.nan)
+        return complex(np.inf, np.inf)
+    return a / b
+
+
+@numba.njit(**_JIT)
 def _ratio(num: np.ndarray, den: np.ndarray, s: complex) -> complex:
     n = 0j
     d = 0j
     for j in range(den.shape[0]):
         n = n * s + num[j]
         d = d * s + den[j]
-    return n / d
+    return _div(n, d)
 
 
 @numba.njit(**_JIT)
@@ -564,12 +579,12 @@ def _open_loop_kernel(p, rows, rn, rd, mn, md, lig, lrg, SR, S, fn, fd, an, ad,
         k = rows[a]
         for j in range(F):
             s = p[a, j]
-            th = (rn[k, 0] + s * (rn[k, 1] + s * rn[k, 2])) / (rd[k] * s * s)
+            th = _div(rn[k, 0] + s * (rn[k, 1] + s * rn[k, 2]), rd[k] * s * s)
             att = th
             rate = th
             for i in range(n):
-                q = (mn[k, i, 0] + s * (mn[k, i, 1] + s * mn[k, i, 2])) / (
-                    md[k, i, 0] + s * (md[k, i, 1] + s * md[k, i, 2]))
+                q = _div(mn[k, i, 0] + s * (mn[k, i, 1] + s * mn[k, i, 2]),
+                         md[k, i, 0] + s * (md[k, i, 1] + s * md[k, i, 2]))
                 att -= lig[k, i] * q
                 rate -= lrg[k, i] * q
             if flags[0]:
@@ -579,7 +594,7 @@ def _open_loop_kernel(p, rows, rn, rd, mn, md, lig, lrg, SR, S, fn, fd, an, ad,
             v = S[k] * _ratio(fn[k], fd[k], s) * _ratio(an[k], ad[k], s) * (
                 att + SR[k] * s * rate)
             if flags[2]:
-                v = v / _ratio(c2n[k], c2d[k], s)
+                v = _div(v, _ratio(c2n[k], c2d[k], s))
             out[a, j] = v
     return out
 

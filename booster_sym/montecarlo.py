@@ -288,7 +288,7 @@ def run_chunk(task: MonteCarlo, chunk: int, size: int) -> dict[str, Any]:
                                          axis=1).astype(f32),
         rigid_gain_margin_db=np.nanmin(np.where(np.isnan(rgm), np.inf, rgm),
                                        axis=1).astype(f32),
-        worst_time=np.argmin(np.min(norm, axis=2), axis=1))
+        worst_time=np.argmin(np.min(norm, axis=2, initial=np.inf), axis=1))
     for key in ("rigid_phase_margin_deg", "rigid_gain_margin_db"):
         a = out[key]
         out[key] = np.where(np.isinf(a), np.nan, a).astype(f32)

@@ -240,15 +240,30 @@ def closed_loop_eigenvalues(M: np.ndarray, w: np.ndarray | float,
     B[:, :N, :N] = S1
     B[:, :N, N:] = S2[:, :, J]
     B[:, N:, :N] = E
-    mu = np.linalg.eigvals(np.linalg.solve(A - sigma * B, B))
-    if finite is None:
-        from booster_sym.roots import matrix_polynomial_roots
+    from booster_sym.roots import matrix_polynomial_roots
 
+    singular: dict[int, np.ndarray] = {}
+    try:
+        mu = np.linalg.eigvals(np.linalg.solve(A - sigma * B, B))
+    except np.linalg.LinAlgError:
+        # a row whose pencil is singular at the shift (e.g. a loop that does
+        # not respond: S_theta = I_E = 0) goes through the per-matrix route
+        mu = np.zeros((K, N + r), dtype=complex)
+        for k in range(K):
+            try:
+                mu[k] = np.linalg.eigvals(np.linalg.solve(A[k] - sigma * B[k], B[k]))
+            except np.linalg.LinAlgError:
+                singular[k] = matrix_polynomial_roots(M[k], float(w[k]))[0]
+    if finite is None:
         finite = len(matrix_polynomial_roots(M[0], float(w[0]))[0])
     order = np.argsort(-np.abs(mu), axis=1)[:, :finite]
     mu = np.take_along_axis(mu, order, axis=1)
-    s = sigma + 1 / mu
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = sigma + 1 / mu
     p = s * w[:, None]
+    for k, roots in singular.items():
+        p[k] = np.nan
+        p[k, :min(len(roots), p.shape[1])] = roots[:p.shape[1]]
     out = np.full(p.shape, np.nan + 1j * np.nan)
     for k in range(K):  # sorting only
         r = p[k][np.isfinite(p[k])]

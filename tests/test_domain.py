@@ -204,6 +204,10 @@ COMMANDS = {
     "report": ["report", "{f}", "--no-pdf", "--out", "{d}/report"],
     "locus": ["locus", "{f}", "--out", "{d}/locus"],
     "loop": ["loop", "{f}", "--controller", "example", "--json"],
+    "sensitivity": ["sensitivity", "{f}", "--json"],
+    "montecarlo": ["montecarlo", "{f}", "--controller", "example", "--dispersions",
+                   str(Path(__file__).parent / "data" / "dispersion_T.toml"),
+                   "--samples", "8", "--json"],
 }
 
 
