@@ -18,12 +18,15 @@ without the per-vehicle Python:
   :func:`booster_sym.verdicts.analyze_loop` (bands, gain/phase stabilization,
   attenuation, phase and gain margins, rigid-body margins, the c2 phase a
   mode needs and its departure angle) on a per-vehicle frequency grid
-  (geometric, plus points clustered at every singularity near the axis),
-  crossings refined by bisection, all vectorized over the batch.
+  (geometric, plus points clustered at every singularity near the axis,
+  uniform in a pole's phase), every interval across which ``L`` turns by
+  more than 15 deg or changes by more than a factor 1.5 split into 8 (twice),
+  crossings refined by regula falsi (Illinois), band peaks by golden-section
+  search, all vectorized over the batch.
 
 Each row's results agree with ``Loop(model.row(k), controller)`` and
 :func:`~booster_sym.verdicts.analyze_loop` (tested: the matrices exactly,
-the verdicts to the grids' resolution).
+the margins to 1e-6, the peaks to the refinement's resolution).
 """
 
 from __future__ import annotations
@@ -803,7 +806,7 @@ def _grid(sing: np.ndarray, w_ref: np.ndarray) -> np.ndarray:
 
 
 REFINE_PASSES = 2
-"""Passes of :func:`_refine` (each splits a coarse interval into 8)."""
+"""Passes of the splitting (:func:`_subdivide`: each rough interval into 8)."""
 
 REFINE_DEG = 15.0
 """An interval is refined where ``L`` turns by more than this (deg) or its
