@@ -220,7 +220,7 @@ def write_outputs(result, doc: dict, out: str | Path, to_json) -> list[Path]:
     -------
     list of Path
     """
-    from booster_sym._io import atomic_write, atomic_write_table, atomic_write_text
+    from booster_sym._io import atomic_write_table, atomic_write_text
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -238,7 +238,7 @@ def write_outputs(result, doc: dict, out: str | Path, to_json) -> list[Path]:
              atomic_write_table(out / "samples", cols),
              atomic_write_text(out / "montecarlo.md", summary_markdown(doc))]
     try:
-        from booster_sym.plots import require_matplotlib
+        from booster_sym.plots import require_matplotlib, save_figure
 
         plt = require_matplotlib()
     except ImportError:
@@ -265,7 +265,7 @@ def write_outputs(result, doc: dict, out: str | Path, to_json) -> list[Path]:
         ax.hist(r[np.isfinite(r)], bins=60, color="k")
     ax.set_title("rigid-body phase margin (deg)", fontsize=9)
     fig.tight_layout()
-    files.append(_save(atomic_write, fig, out / "montecarlo_histograms.png", plt))
+    files.append(save_figure(fig, out / "montecarlo_histograms.png"))
     conv = result.convergence()
     fig, ax = plt.subplots(figsize=(6, 4))
     if len(conv["n"]):
@@ -278,16 +278,8 @@ def write_outputs(result, doc: dict, out: str | Path, to_json) -> list[Path]:
     ax.legend(fontsize=8)
     ax.grid(True, lw=0.3)
     fig.tight_layout()
-    files.append(_save(atomic_write, fig, out / "montecarlo_convergence.png", plt))
+    files.append(save_figure(fig, out / "montecarlo_convergence.png"))
     return files
-
-
-def _save(atomic_write, fig, path: Path, plt) -> Path:
-    try:
-        atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"))
-    finally:
-        plt.close(fig)
-    return path
 
 
 def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
@@ -318,17 +310,10 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     kw = {"level": args.level, "gain_margin_db": args.gain_margin,
           "phase_margin_deg": args.phase_margin}
     if _is_profile(args.source):
-        from booster_sym.cli_sweep import _controller
-        from booster_sym.profile import find_profile
+        from booster_sym.cli_sweep import profile_and_controller
 
-        profile = with_warnings(lambda: find_profile(args.source))
-        if args.step is not None and not (math.isfinite(args.step) and args.step > 0):
-            raise ProfileError("--step", "--step", f"must be > 0, got {args.step!r}")
-        controller = with_warnings(lambda: _controller(args.controller))
-        if args.controller == "greensite" and (profile.times[0] < 0
-                                               or profile.times[-1] > 150):
-            raise ProfileError(profile.path, "t", "the controller 'greensite' is "
-                               "defined for 0 ... 150 s")
+        profile, controller = profile_and_controller(args.source, args.controller,
+                                                     args.step, with_warnings)
         task = with_warnings(lambda: MonteCarlo.from_profile(
             profile, controller, dispersion, step=args.step, **kw))
     else:

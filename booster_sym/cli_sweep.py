@@ -72,6 +72,45 @@ def add_parser(sub) -> argparse.ArgumentParser:
     return sp
 
 
+def profile_and_controller(source: str, controller: str | None,
+                           step: float | None, with_warnings):
+    """The profile and its controller of ``sweep`` and ``montecarlo``, validated.
+
+    Parameters
+    ----------
+    source : str
+        A profile file or shipped name.
+    controller : str or None
+        A controller file or shipped name, or ``"greensite"`` (the scheduled
+        autopilot, defined for 0 ... 150 s).
+    step : float or None
+        ``--step``: > 0.
+    with_warnings : callable
+        The CLI's warning printer.
+
+    Returns
+    -------
+    tuple
+        ``(Profile, Controller or callable or None)``.
+
+    Raises
+    ------
+    booster_sym.profile.ProfileError
+        A bad profile or step, or the Greensite schedule outside its times.
+    """
+    from booster_sym.profile import ProfileError, find_profile
+
+    profile = with_warnings(lambda: find_profile(source))
+    if step is not None and not (math.isfinite(step) and step > 0):
+        raise ProfileError("--step", "--step", f"must be > 0, got {step!r}")
+    ctrl = with_warnings(lambda: _controller(controller))
+    if controller == "greensite" and (profile.times[0] < 0
+                                      or profile.times[-1] > 150):
+        raise ProfileError(profile.path, "t", "the controller 'greensite' is "
+                           "defined for 0 ... 150 s")
+    return profile, ctrl
+
+
 def _controller(arg: str | None):
     if arg is None:
         return None
@@ -312,7 +351,7 @@ def write_outputs(result, out: str | Path) -> list[Path]:
     -------
     list of Path
     """
-    from booster_sym._io import atomic_write, atomic_write_text
+    from booster_sym._io import atomic_write_text
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -323,7 +362,7 @@ def write_outputs(result, out: str | Path) -> list[Path]:
         files.append(atomic_write_table(out / "sweep", sweep_table(result),
                                         parquet=True))
     try:
-        from booster_sym.plots import require_matplotlib
+        from booster_sym.plots import require_matplotlib, save_figure
 
         plt = require_matplotlib()
     except ImportError:
@@ -360,7 +399,7 @@ def write_outputs(result, out: str | Path) -> list[Path]:
         ax1.set_title("pole-zero tracks", fontsize=9)
         ax2.set_title("zero and pole magnitudes versus time", fontsize=9)
         fig.tight_layout()
-        files.append(_save(atomic_write, fig, out / "sweep_tracks.png", plt))
+        files.append(save_figure(fig, out / "sweep_tracks.png"))
         fig, ax = plt.subplots(figsize=(8, 4.5))
         if result.controlled and result.modes is not None:
             ax.plot(t, [_num(r.phase_margin_deg) for r in result.rigid], "k-", lw=0.8,
@@ -381,17 +420,9 @@ def write_outputs(result, out: str | Path) -> list[Path]:
         ax.legend(fontsize=7)
         ax.grid(True, lw=0.3)
         fig.tight_layout()
-        files.append(_save(atomic_write, fig, out / "sweep_margins.png", plt))
+        files.append(save_figure(fig, out / "sweep_margins.png"))
     files.append(atomic_write_text(out / "sweep_summary.md", summary_markdown(result)))
     return files
-
-
-def _save(atomic_write, fig, path: Path, plt) -> Path:
-    try:
-        atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=100, format="png"))
-    finally:
-        plt.close(fig)
-    return path
 
 
 def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
@@ -415,23 +446,17 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     """
     import sys
 
-    from booster_sym.profile import ProfileError, find_profile
+    from booster_sym.profile import ProfileError
     from booster_sym.sweep import TOLERANCE, sweep, sweep_json
 
-    profile = with_warnings(lambda: find_profile(args.profile))
-    if args.step is not None and not (math.isfinite(args.step) and args.step > 0):
-        raise ProfileError("--step", "--step", f"must be > 0, got {args.step!r}")
+    profile, controller = profile_and_controller(args.profile, args.controller,
+                                                 args.step, with_warnings)
     tol = TOLERANCE if args.tolerance is None else args.tolerance
     if not (math.isfinite(tol) and tol > 0):
         raise ProfileError("--tolerance", "--tolerance", f"must be > 0, got {tol!r}")
     if args.workers is not None and args.workers < 1:
         raise ProfileError("--workers", "--workers", f"must be >= 1, got "
                            f"{args.workers}")
-    controller = _controller(args.controller)
-    if args.controller == "greensite" and (profile.times[0] < 0
-                                           or profile.times[-1] > 150):
-        raise ProfileError(profile.path, "t", "the controller 'greensite' is "
-                           "defined for 0 ... 150 s")
     result = with_warnings(lambda: sweep(
         profile, controller, step=args.step, level=args.level,
         gain_margin_db=args.gain_margin, phase_margin_deg=args.phase_margin,

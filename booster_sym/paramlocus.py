@@ -509,13 +509,11 @@ def write_locus_plot(locus: ParameterLocus, path: Any, fmt: str = "png") -> Any:
     -------
     pathlib.Path
     """
-    from pathlib import Path
+    from matplotlib.collections import LineCollection
 
-    from booster_sym._io import atomic_write
-    from booster_sym.plots import require_matplotlib
+    from booster_sym.plots import require_matplotlib, save_figure
 
     plt = require_matplotlib()
-    from matplotlib.collections import LineCollection
 
     fig, axes = plt.subplots(1, 2, figsize=(12, 5.5))
     v = locus.values
@@ -565,9 +563,4 @@ def write_locus_plot(locus: ParameterLocus, path: Any, fmt: str = "png") -> Any:
                          fontsize=8)
     sm = plt.cm.ScalarMappable(norm=norm, cmap="viridis")
     fig.colorbar(sm, ax=axes, label=locus.parameter)
-    path = Path(path)
-    try:
-        atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=110, format=fmt))
-    finally:
-        plt.close(fig)
-    return path
+    return save_figure(fig, path, fmt, dpi=110)

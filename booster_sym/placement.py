@@ -285,10 +285,7 @@ def write_placement_plot(p: Placement, path: Any) -> Any:
     -------
     pathlib.Path
     """
-    from pathlib import Path
-
-    from booster_sym._io import atomic_write
-    from booster_sym.plots import require_matplotlib
+    from booster_sym.plots import require_matplotlib, save_figure
 
     plt = require_matplotlib()
     fig, ax = plt.subplots(figsize=(7.5, 6))
@@ -314,9 +311,4 @@ def write_placement_plot(p: Placement, path: Any) -> Any:
     ax.set_title("gyro placement: every mode meets its requirement inside the "
                  "black contour", fontsize=9)
     fig.tight_layout()
-    path = Path(path)
-    try:
-        atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
-    finally:
-        plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=110)

@@ -19,7 +19,7 @@ from booster_sym._io import atomic_write
 from booster_sym.locus import LocusStep
 
 __all__ = ["plot_locus_step", "write_locus_plots", "require_matplotlib",
-           "write_bode_levels", "PLOT_FORMATS", "plot_format"]
+           "write_bode_levels", "PLOT_FORMATS", "plot_format", "save_figure"]
 
 PLOT_FORMATS: tuple[str, ...] = ("png", "pdf", "svg")
 """File formats of the figures, named by the file suffix."""
@@ -96,6 +96,32 @@ def _plot_text(text: str) -> str:
         return text
     return "".join(c if c.isascii() or ord(c) in have else f"[U+{ord(c):04X}]"
                    for c in text)
+
+
+def save_figure(fig, path: str | os.PathLike, fmt: str = "png", dpi: int = 100):
+    """Write a figure atomically and close it (also on failure).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    path : str or os.PathLike
+    fmt : {"png", "pdf", "svg"}
+    dpi : int
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+    """
+    import matplotlib.pyplot as plt
+
+    from booster_sym._io import atomic_write
+
+    try:
+        atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format=fmt))
+    finally:
+        plt.close(fig)
+    return Path(path)
 
 
 def require_matplotlib():

@@ -8,10 +8,12 @@ non-zero (the assertion is raised explicitly: ``python -O`` keeps it).
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
-__all__ = ["Checks", "heading", "parse_modes"]
+__all__ = ["Checks", "heading", "parse_modes", "random_values"]
 
 
 class Checks:
@@ -76,3 +78,18 @@ def parse_modes(prog: str, description: str, why: str,
     if unknown and "ipykernel" not in sys.modules:  # a kernel passes its own
         parser.error(f"unrecognized arguments: {' '.join(unknown)}")
     return args
+
+
+def random_values():
+    """``random_values`` of ``tests/conftest.py``: the tests' random plausible vehicles.
+
+    Returns
+    -------
+    callable
+        ``random_values(rng, n, aero=False) -> dict``.
+    """
+    path = Path(__file__).resolve().parents[1] / "tests" / "conftest.py"
+    spec = importlib.util.spec_from_file_location("_conftest", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.random_values

@@ -53,7 +53,6 @@ It writes ``derivations/claims.md``.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import math
 import sys
 import warnings
@@ -62,16 +61,9 @@ from pathlib import Path
 import numpy as np
 
 from booster_sym import BoosterModel
+from derivations._steps import random_values as _steps_random_values
 
 HERE = Path(__file__).resolve().parent
-
-
-def _random_values():
-    spec = importlib.util.spec_from_file_location(
-        "_conftest", HERE.parent / "tests" / "conftest.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod.random_values
 
 
 def tail_wags_dog(values: dict, level: str = "simplified") -> np.ndarray:
@@ -193,7 +185,7 @@ def survey(vehicles: int = 400, seed: int = 0) -> dict:
     -------
     dict
     """
-    random_values = _random_values()
+    random_values = _steps_random_values()
     rng = np.random.default_rng(seed)
     out = {"random": 0, "random_ordered_approx": 0, "condition_matches_approx": 0,
            "exact_matches_approx": 0, "z0_below_bound": 0, "deficits": [],
@@ -262,7 +254,7 @@ def symmetry(vehicles: int = 100, seed: int = 2) -> dict:
         ``undamped`` and ``damped`` (``zeta = 0.02``) asymmetries, and their
         ratio to ``zeta`` at ``zeta = 0.01`` (first order).
     """
-    random_values = _random_values()
+    random_values = _steps_random_values()
     rng = np.random.default_rng(seed)
     und, dam, slope = [], [], []
     for k in range(vehicles):

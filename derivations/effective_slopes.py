@@ -34,7 +34,6 @@ for _k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_k, "1")
 
 import argparse  # noqa: E402
-import importlib.util  # noqa: E402
 import math  # noqa: E402
 import sys  # noqa: E402
 import warnings  # noqa: E402
@@ -110,11 +109,9 @@ FAMILIES: dict[str, Callable[[float], tuple[Rational, Rational]]] = {
 
 def _random_values():
     """``random_values`` of ``tests/conftest.py`` (the tests' random vehicles)."""
-    spec = importlib.util.spec_from_file_location("_conftest",
-                                                  ROOT / "tests" / "conftest.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod.random_values
+    from derivations._steps import random_values
+
+    return random_values()
 
 
 def random_vehicle(seed: int, n: int) -> BoosterModel:

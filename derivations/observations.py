@@ -58,7 +58,6 @@ It writes ``derivations/observations.md`` with the fractions.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import math
 import sys
 import warnings
@@ -67,17 +66,9 @@ from pathlib import Path
 import numpy as np
 
 from booster_sym import BoosterModel
+from derivations._steps import random_values as _steps_random_values
 
 HERE = Path(__file__).resolve().parent
-
-
-def _random_values():
-    """``tests/conftest.py::random_values`` (plausible random vehicles)."""
-    spec = importlib.util.spec_from_file_location(
-        "_conftest", HERE.parent / "tests" / "conftest.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod.random_values
 
 
 def _poly(c, p):
@@ -206,7 +197,7 @@ def survey(vehicles: int = 400, seed: int = 0, modes: tuple = (1, 2, 3)) -> dict
     dict
         Counts and the records of every counterexample.
     """
-    random_values = _random_values()
+    random_values = _steps_random_values()
     rng = np.random.default_rng(seed)
     out = {"modes": 0, "starts_at_pole": 0, "linear": 0, "formula_direction": 0,
            "formula_value": 0, "paper_defined": 0, "paper_holds": 0,
@@ -273,7 +264,7 @@ def lateral(vehicles: int = 200, seed: int = 1) -> list[dict]:
         Per mode: ``rho``, ``x`` (= ``(SR)_rd |p_i|``), the zero's shifts
         ``d_re``, ``d_im`` (relative to ``|p_i|``), the predicted rotation.
     """
-    random_values = _random_values()
+    random_values = _steps_random_values()
     rng = np.random.default_rng(seed)
     rows = []
     for _ in range(vehicles):
