@@ -12,7 +12,7 @@ Tags
 ``inertia``         mass or inertia times acceleration of the body or a mode
 ``structure``       bending stiffness and structural damping
 ``aero``            aerodynamic force or moment (any ``qS`` term)
-``gravity``         gravity component normal to the trajectory
+``gravity``         gravity (its component ``g cos(beta)`` along the trajectory)
 ``thrust``          force or moment of the engine thrust
 ``nozzle_inertia``  inertial reaction of the gimballed nozzle
 ``servo``           nozzle-actuator stiffness and damping
@@ -25,6 +25,18 @@ Tags
 Corrections of the machine-read text that are used here (recorded in
 ``booster_sym/paper/errata.toml``): in A1-6 and A1-7 the printed ``[l]`` is the
 digit 1; in A1-10 the printed ``[rho]`` is the Laplace operator ``p``.
+
+Correction of the physics (erratum ``A1-1-drag-sign``, kind ``physics``, shown by
+``derivations/summary_A1.py`` from a multibody model): the axial force
+``C_D qS`` (in the sense of ``T``, negative for drag, as in A1-3, A1-8 and
+A1-9) acts along the centre line, which is rotated by ``w``; its normal
+component is ``-C_D qS w``, as the thrust's is ``-T psi_g``. A1-1's ``w`` term is
+therefore ``[(C_n_alpha - C_D) qS] w``; the print has ``+ C_D``. The printed
+form stays available as ``equation_summary_A1(n, drag="printed")`` (and
+:data:`DRAG_FORMS`), so that the paper's own A-1 can be reproduced.
+
+``a_x`` (A1-2) is the along-track acceleration ``dV/dt`` of the centre of mass,
+``(T + C_D qS)/m - g cos(beta)``, not the sensed ``(T + C_D qS)/m``.
 """
 
 from __future__ import annotations
@@ -45,6 +57,8 @@ __all__ = [
     "I_E_expr",
     "l_i_expr",
     "INTERMEDIATES",
+    "DRAG_FORMS",
+    "drag_term_coefficient",
 ]
 
 
@@ -96,6 +110,38 @@ def l_i_expr(M: ModeSymbols) -> sp.Expr:
 
 INTERMEDIATES: tuple[str, ...] = ("v", "w", "u_g", "psi_g")
 """The intermediate variables eliminated between A-1 and A-2, in order."""
+
+DRAG_FORMS: tuple[str, ...] = ("physics", "printed")
+"""The forms of A1-1's ``w`` term: ``(C_n_alpha - C_D) qS`` (physics, default)
+and ``(C_n_alpha + C_D) qS`` (as printed; erratum ``A1-1-drag-sign``)."""
+
+
+def drag_term_coefficient(drag: str = "physics") -> sp.Expr:
+    """The coefficient of ``w`` in A1-1 (the normal-force equation).
+
+    Parameters
+    ----------
+    drag : {"physics", "printed"}, default "physics"
+        ``"physics"``: ``(C_n_alpha - C_D) qS``, the normal force of the
+        centre line's angle of attack plus the normal component ``-C_D qS w``
+        of the axial force along the centre line rotated by ``w``;
+        ``"printed"``: ``(C_n_alpha + C_D) qS`` as the report prints it.
+
+    Returns
+    -------
+    sympy.Expr
+        ``CNa_qS - CD_qS`` or ``CNa_qS + CD_qS`` (N/rad).
+
+    Raises
+    ------
+    ValueError
+        For any other ``drag``.
+    """
+    if drag not in DRAG_FORMS:
+        raise ValueError(f"drag must be one of {DRAG_FORMS}, got {drag!r}")
+    s = booster_symbols()
+    sign = -1 if drag == "physics" else 1
+    return s["CNa_qS"] + sign * s["CD_qS"]
 
 
 @dataclass(frozen=True)
@@ -390,13 +436,17 @@ class EquationSummary:
         return {e.label: e.as_eq() for e in self.equations}
 
 
-def equation_summary_A1(n: int) -> EquationSummary:
+def equation_summary_A1(n: int, drag: str = "physics") -> EquationSummary:
     """Equation Summary A-1 for ``n`` bending modes, every term tagged.
 
     Parameters
     ----------
     n : int
         Number of bending modes (0 for a rigid booster).
+    drag : {"physics", "printed"}, default "physics"
+        The form of A1-1's ``w`` term (:func:`drag_term_coefficient`):
+        ``(C_n_alpha - C_D) qS`` as the physics gives it, or the printed
+        ``(C_n_alpha + C_D) qS`` (erratum ``A1-1-drag-sign``).
 
     Returns
     -------
@@ -405,6 +455,7 @@ def equation_summary_A1(n: int) -> EquationSummary:
         ``A1-10.rg``, ``A1-10.ig`` and ``A1-10.bar`` (the second line of A1-10,
         defining ``theta_bar = theta + w``).
     """
+    drag_w = drag_term_coefficient(drag)
     s = booster_symbols()
     T, m, I, l_g = s["T"], s["m"], s["I"], s["l_g"]
     m_n, l_n, I_n = s["m_n"], s["l_n"], s["I_n"]
@@ -422,7 +473,7 @@ def equation_summary_A1(n: int) -> EquationSummary:
                  lhs=(_t(m, a_z, "inertia"),),
                  rhs=(_t(CNa, alpha, "aero"),
                       _t(-m * gcb, theta, "gravity"),
-                      _t(CNa + CD, w, "aero"),
+                      _t(drag_w, w, "aero"),
                       _t(-T, psi_g, "thrust"),
                       _t(-T, delta, "thrust"))),
         Equation("A1-2", "Components of normal acceleration", "rigid",

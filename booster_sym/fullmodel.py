@@ -18,6 +18,14 @@ determinants.
 The matrices are generated from the symbolic equations of
 :mod:`booster_sym.equations` by :func:`booster_sym.derivation.full_source`
 and loaded from the disk cache; nothing is typed in twice.
+
+A1-1's drag term follows the physics by default, ``(C_n_alpha - C_D) qS w``
+(erratum ``A1-1-drag-sign``); ``drag="printed"`` gives the report's
+``(C_n_alpha + C_D) qS w`` to reproduce the paper's own A-1. ``C_D qS`` enters
+the eliminated A1-1 row only through that term (``w = -(I_E/I) delta``), so
+the printed row is the compiled row evaluated with ``CD_qS`` negated; the other
+rows keep ``CD_qS`` (``tests/test_summary_A1.py`` checks the premise
+symbolically).
 """
 
 from __future__ import annotations
@@ -37,7 +45,13 @@ from booster_sym.roots import (
     reference_frequency,
 )
 
-__all__ = ["FullModel", "full_model", "full_zeros_poles", "INPUTS", "OUTPUTS"]
+__all__ = ["FullModel", "full_model", "full_zeros_poles", "INPUTS", "OUTPUTS",
+           "DRAG_FORMS"]
+
+DRAG_FORMS: tuple[str, ...] = ("physics", "printed")
+"""A1-1's drag term: the physics (default) or the printed form; the same words
+as :data:`booster_sym.equations.DRAG_FORMS` (not imported: the numeric path
+imports no sympy)."""
 
 
 
@@ -62,6 +76,9 @@ class FullModel:
         Equation labels, row order of ``M``.
     arguments : tuple of str
         Glossary names the matrices depend on.
+    drag : str
+        ``"physics"`` (default): A1-1's ``w`` term is ``(C_n_alpha - C_D) qS``;
+        ``"printed"``: ``(C_n_alpha + C_D) qS`` as the report prints it.
     """
 
     n_modes: int
@@ -72,6 +89,7 @@ class FullModel:
     rows: tuple[str, ...]
     arguments: tuple[str, ...]
     _compiled: CompiledFull = field(repr=False)
+    drag: str = "physics"
 
     def raw_matrices(self, values: Mapping[str, object]) -> np.ndarray:
         """All Rosenbrock coefficients, shape ``(3, size, size) + batch shape``.
@@ -90,6 +108,16 @@ class FullModel:
             ``R[k, row, col]``, the coefficient of ``p^k`` (constant first);
             the last row is the output, the last column the input.
         """
+        out = self._evaluate(values)
+        if self.drag == "printed" and "CD_qS" in self._compiled.arguments:
+            flipped = dict(values)
+            flipped["CD_qS"] = -np.asarray(values["CD_qS"], dtype=float)
+            row = self.rows.index("A1-1")
+            out[:, row] = self._evaluate(flipped)[:, row]
+        return out
+
+    def _evaluate(self, values: Mapping[str, object]) -> np.ndarray:
+        """The compiled (physics) coefficients, shape ``(3, size, size) + batch``."""
         c = self._compiled
         args = [np.asarray(values[a], dtype=float) for a in c.arguments]
         shape = np.broadcast_shapes(*(np.shape(a) for a in args))
@@ -175,7 +203,7 @@ class FullModel:
 
 @cache
 def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
-               output: str = "delta_c2") -> FullModel:
+               output: str = "delta_c2", drag: str = "physics") -> FullModel:
     """Compile Equation Summary A-1 for ``n`` modes (or load it from the cache).
 
     Parameters
@@ -190,6 +218,9 @@ def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
     output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}
         The loop signal ``delta_c'' = theta_ig + (SR)_rd theta_dot_rg``
         (default) or one gyro output (A1-10).
+    drag : {"physics", "printed"}, default "physics"
+        A1-1's drag term as the physics gives it, or as printed (erratum
+        ``A1-1-drag-sign``: ``(C_n_alpha + C_D) qS w``).
 
     Returns
     -------
@@ -200,14 +231,17 @@ def full_model(n: int, input: str = "delta", assumptions: tuple[str, ...] = (),
         raise ValueError(f"input must be one of {INPUTS}, got {input!r}")
     if output not in OUTPUTS:
         raise ValueError(f"output must be one of {OUTPUTS}, got {output!r}")
+    if drag not in DRAG_FORMS:
+        raise ValueError(f"drag must be one of {DRAG_FORMS}, got {drag!r}")
     names = check_assumptions(assumptions)
     c = full(n, input, names, output)
-    return FullModel(n, input, output, names, c.states, c.rows, c.arguments, c)
+    return FullModel(n, input, output, names, c.states, c.rows, c.arguments, c,
+                     drag)
 
 
 def full_zeros_poles(values: Mapping[str, float], input: str = "delta",
-                     assumptions: Iterable[str] = (), output: str = "delta_c2"
-                     ) -> tuple[Zeros, Zeros]:
+                     assumptions: Iterable[str] = (), output: str = "delta_c2",
+                     drag: str = "physics") -> tuple[Zeros, Zeros]:
     """Zeros and poles of ``output/input`` of the (partly) unsimplified model.
 
     Parameters
@@ -221,6 +255,8 @@ def full_zeros_poles(values: Mapping[str, float], input: str = "delta",
         Names of assumptions to apply; none gives the unsimplified A-1.
     output : {"delta_c2", "theta_dot_rg", "theta_dot_ig"}, default "delta_c2"
         The loop signal ``delta_c''`` or one gyro output.
+    drag : {"physics", "printed"}, default "physics"
+        A1-1's drag term (:func:`full_model`).
 
     Returns
     -------
@@ -228,4 +264,5 @@ def full_zeros_poles(values: Mapping[str, float], input: str = "delta",
         As :meth:`FullModel.zeros_poles`.
     """
     n = count_modes(values)
-    return full_model(n, input, tuple(sorted(assumptions)), output).zeros_poles(values)
+    return full_model(n, input, tuple(sorted(assumptions)), output,
+                      drag).zeros_poles(values)

@@ -93,10 +93,13 @@ first mode, where the slope has the opposite sense to the tail's, so
 Other keys: ``m = Tc/a3``, ``I = Tc*l_c/K1``, ``CNa_qS = -A6*I/l_alpha`` (so
 that ``CNa_qS*l_p/I = -A6`` with ``l_p = l_alpha``: a centre of pressure ahead
 of the c.m. is destabilizing), ``CD_qS`` (0: no drag in the data),
-``V`` (the data's V; ``V(1)`` for ``t = 0``), ``a_x = Tc/m`` (= a3; drag and
-gravity along the axis neglected), ``g_cos_beta = g*cos(beta)`` (the data has
-no flight-path angle: ``beta = 0``), ``SR_rd = K_theta_dot/K_theta`` of the
-autopilot, each gain interpolated linearly in time.
+``V`` (the data's V; ``V(1)`` for ``t = 0``), ``g_cos_beta = g*cos(beta)``
+(the data has no flight-path angle: ``beta = 0``), ``a_x = dV/dt =
+(Tc + CD_qS)/m - g*cos(beta)`` (A1-2's ``a_x`` is the along-track acceleration;
+stated assumption: the along-track balance with the assumed ``CD_qS`` and
+``beta``; Greensite's ``a3 = Tc/m`` is the sensed acceleration, ``dV/dt +
+g cos(beta)``), ``SR_rd = K_theta_dot/K_theta`` of the autopilot, each gain
+interpolated linearly in time.
 
 Examples
 --------
@@ -307,9 +310,11 @@ class GreensiteAssumptions:
             f"slope at the gimbal lambda_g = -({self.kappa:g}/L) phi_g with "
             f"L = {self.length:g} m (first free-free mode); one inertial sensor: "
             f"lambda_rg = {self.rate_gyro_slope_ratio:g} lambda_ig; SR_rd = {sr}; "
-            f"CD_qS = {self.cd_qs:g} N; a_x = Tc/m; g_cos_beta = "
+            f"CD_qS = {self.cd_qs:g} N; g_cos_beta = "
             f"{self.g:g} cos({self.beta_deg:g} deg) (no flight-path angle in "
-            "the data)"
+            "the data); a_x = dV/dt = (Tc + CD_qS)/m - g_cos_beta (the "
+            "along-track balance with these CD_qS and beta; Tc/m = a3 is the "
+            "sensed acceleration)"
         )
 
 
@@ -518,6 +523,7 @@ def _build(t: float, a: GreensiteAssumptions, name: str, note: str | None) -> Ve
         sr_rd = k_theta_dot / k_theta
     else:
         sr_rd = float(a.sr_rd)
+    g_cos_beta = a.g * math.cos(math.radians(a.beta_deg))
     data = {
         "name": name,
         "T": Tc,
@@ -534,8 +540,8 @@ def _build(t: float, a: GreensiteAssumptions, name: str, note: str | None) -> Ve
         "CD_qS": a.cd_qs,
         "l_p": a.l_alpha,
         "V": _at("V", t),
-        "a_x": Tc / m,
-        "g_cos_beta": a.g * math.cos(math.radians(a.beta_deg)),
+        "a_x": (Tc + a.cd_qs) / m - g_cos_beta,
+        "g_cos_beta": g_cos_beta,
         "modes": [
             {
                 "omega": _at("omega1", t),

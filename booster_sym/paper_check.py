@@ -37,10 +37,14 @@ from booster_sym.equations import equation_summary_A1
 from booster_sym.relating import relating_functions
 from booster_sym.symbols import modes, p, symbol
 
-__all__ = ["Erratum", "Comparison", "CheckReport", "load_errata", "derived_forms",
+__all__ = ["KINDS", "Erratum", "Comparison", "CheckReport", "load_errata",
+           "derived_forms",
            "same_expression", "same_equation", "check_against_paper"]
 
 FAILING = ("UNRECORDED", "STALE", "MISMATCH")
+
+KINDS = ("ocr", "typo", "garbled", "interpretation", "physics")
+"""The kinds of erratum records (see ``booster_sym/paper/errata.toml``)."""
 
 PAPER = "booster_sym.paper"
 """The package that holds ``printed_forms.py`` and ``errata.toml``."""
@@ -62,8 +66,11 @@ class Erratum:
         Where in the paper the disagreement is.
     kind : str
         ``"ocr"`` (misread scan), ``"typo"`` (the print is wrong),
-        ``"garbled"`` (unreadable; a reading is given) or
-        ``"interpretation"`` (a reading the engine had to choose).
+        ``"garbled"`` (unreadable; a reading is given),
+        ``"interpretation"`` (a reading the engine had to choose) or
+        ``"physics"`` (A-1 itself disagrees with the physics it models:
+        :attr:`printed` is the print, :attr:`derived` the physics,
+        :attr:`check` the derivation that shows it).
     printed : str
         What is printed, as machine-read.
     derived : str
@@ -116,7 +123,8 @@ def load_errata() -> tuple[Erratum, ...]:
     Raises
     ------
     ValueError
-        If two records share an ``id``.
+        If two records share an ``id``, or a record's ``kind`` is not one of
+        :data:`KINDS`.
     """
     text = resources.files(PAPER).joinpath("errata.toml").read_text("utf-8")
     data = tomllib.loads(text)
@@ -125,6 +133,10 @@ def load_errata() -> tuple[Erratum, ...]:
         rec = dict(rec)
         rec["keys"] = tuple(rec.get("keys", ()))
         out.append(Erratum(**rec))
+    for e in out:
+        if e.kind not in KINDS:
+            raise ValueError(f"booster_sym/paper/errata.toml: {e.id}: kind "
+                             f"{e.kind!r} is not one of {KINDS}")
     ids = [e.id for e in out]
     if len(set(ids)) != len(ids):
         raise ValueError("booster_sym/paper/errata.toml: duplicate erratum id")

@@ -99,13 +99,17 @@ _BOOSTER = (
 _AERO = (
     ("CNa_qS", "aerodynamic normal force derivative C_N_alpha q S (lumped)", "N/rad",
      "real", r"C_{N_\alpha} q S"),
-    ("CD_qS", "aerodynamic drag C_D q S (lumped)", "N", "real", r"C_D q S"),
+    ("CD_qS", "aerodynamic axial force C_D q S (lumped; in the sense of T, negative "
+     "for drag)", "N", "real", r"C_D q S"),
     ("l_p", "distance from centre of mass to centre of pressure (positive forward)",
      "m", "real", r"\ell_p"),
     ("V", "booster velocity", "m/s", "nonnegative", r"V"),
-    ("a_x", "axial acceleration of the centre of mass", "m/s^2", "real", r"a_x"),
-    ("g_cos_beta", "gravity component g cos(beta) normal to the trajectory", "m/s^2",
-     "real", r"g \cos\beta"),
+    ("a_x", "along-track acceleration dV/dt of the centre of mass, "
+     "(T + C_D q S)/m - g cos(beta) (not the sensed (T + C_D q S)/m)", "m/s^2",
+     "real", r"a_x"),
+    ("g_cos_beta", "gravity component g cos(beta) along the trajectory (beta: from "
+     "the reference trajectory to the local vertical)", "m/s^2", "real",
+     r"g \cos\beta"),
 )
 
 _VARIABLES = (

@@ -70,6 +70,7 @@ from typing import Any
 __all__ = [
     "VehicleError",
     "VehicleWarning",
+    "sensed_acceleration",
     "Mode",
     "Vehicle",
     "REQUIRED_KEYS",
@@ -156,6 +157,9 @@ DEGENERATE_CASES: dict[str, str] = {
                          "factor cancels in the locus step)",
     "export-mismatch": "an exported function's zeros and poles reproduce it only "
                        "approximately (ill-conditioned zeros)",
+    "a_x-sensed": "a_x equals the sensed acceleration (T + CD_qS)/m with "
+                  "g_cos_beta != 0: A1-2's a_x is dV/dt = (T + CD_qS)/m - "
+                  "g_cos_beta (a warning only; the value is used as given)",
 }
 """The degenerate but legal cases: warning code -> what the documents give.
 
@@ -164,6 +168,8 @@ DEGENERATE_CASES: dict[str, str] = {
 documents name the field and the case."""
 
 _BUILTIN_PREFIX = "<built-in:"
+_A_X_SENSED_RTOL = 0.05
+"""``a_x`` within this fraction of ``|g_cos_beta|`` of ``(T + CD_qS)/m`` warns."""
 _L_I_RTOL = 1e-12
 _OMEGA_RTOL = 1e-12
 
@@ -577,6 +583,38 @@ def vanishes(terms: Iterable[float]) -> bool:
     return math.isfinite(scale) and abs(sum(terms)) <= _L_I_RTOL * scale
 
 
+def sensed_acceleration(vehicle: Vehicle) -> float:
+    """The specific force along the axis, ``(T + CD_qS)/m`` (m/s^2).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+
+    Returns
+    -------
+    float
+        What an accelerometer on the axis reads; ``a_x`` (A1-2: ``dV/dt``) is
+        this minus ``g_cos_beta``.
+    """
+    return (vehicle.T + vehicle.aero["CD_qS"]) / vehicle.m
+
+
+def _a_x_warning(v: Vehicle, file: str) -> None:
+    """Warn when ``a_x`` looks like the sensed acceleration, not ``dV/dt``."""
+    gcb, a_x = v.aero["g_cos_beta"], v.aero["a_x"]
+    sensed = sensed_acceleration(v)
+    if gcb != 0.0 and abs(a_x - sensed) <= _A_X_SENSED_RTOL * abs(gcb):
+        _warn(
+            file,
+            "a_x",
+            f"a_x = {a_x!r} looks like the sensed acceleration (T + CD_qS)/m = "
+            f"{sensed:.6g}; A1-2's a_x is dV/dt = (T + CD_qS)/m - g_cos_beta = "
+            f"{sensed - gcb:.6g}",
+            "a_x-sensed",
+        )
+
+
 def _degeneracy_warnings(vehicle: Vehicle, file: str) -> None:
     """Issue a :class:`VehicleWarning` for each degenerate but legal feature."""
     v = vehicle
@@ -632,6 +670,7 @@ def _degeneracy_warnings(vehicle: Vehicle, file: str) -> None:
                 f"a_bar_{i} = 1 - T*phi_g*lambda_g/(m*omega**2) = {a_bar!r}",
                 "thrust-divergent",
             )
+    _a_x_warning(v, file)
     for j, mode_j in enumerate(v.modes, start=1):
         for i, mode_i in enumerate(v.modes[: j - 1], start=1):
             if math.isclose(mode_i.omega, mode_j.omega, rel_tol=_OMEGA_RTOL):

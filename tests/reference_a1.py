@@ -37,6 +37,7 @@ def a1_system(
     nozzle_coupling: bool = True,
     input: str = "delta",
     num: Any = float,
+    drag: str = "physics",
 ) -> tuple[list[list[Any]], list[Any], list[str]]:
     """Assemble the A-1 system ``A x = b`` at the Laplace value ``p``.
 
@@ -52,6 +53,9 @@ def a1_system(
         Which quantity is the unit input.
     num : callable
         Converter applied to every float parameter (``float`` or ``mpmath.mpf``).
+    drag : {"physics", "printed"}
+        A1-1's w term: ``(CNa - CD) w`` (the physics, erratum A1-1-drag-sign) or
+        ``(CNa + CD) w`` as printed.
 
     Returns
     -------
@@ -105,12 +109,16 @@ def a1_system(
     tc = (lambda j: True) if thrust_coupling else (lambda j: False)
     nc = (lambda j: True) if nozzle_coupling else (lambda j: False)
 
-    # A1-1  m a_z = CNa a - m g cb th + (CNa + CD) w - T psi_g - T delta
+    # A1-1  m a_z = CNa a - m g cb th + (CNa -+ CD) w - T psi_g - T delta
+    # (issue 13: the axial force along the centre line turned by w has the
+    # normal component -CD w; the print has +CD, kept as drag="printed")
+    if drag not in ("physics", "printed"):
+        raise ValueError(f"drag must be 'physics' or 'printed', not {drag!r}")
     r = 0
     A[r][AZ] += m
     A[r][AL] -= CNa
     A[r][TH] += m * gcb
-    A[r][W] -= CNa + CD
+    A[r][W] -= CNa - CD if drag == "physics" else CNa + CD
     add_psig(r, T, tc)
     A[r][DL] += T
     # A1-2  a_z = (V p + a_x) alpha - V p theta
@@ -173,6 +181,7 @@ def a1_response(
     nozzle_coupling: bool = True,
     input: str = "delta",
     dps: int | None = None,
+    drag: str = "physics",
 ) -> dict:
     """Solve Equation Summary A-1 at ``p`` for the response per unit input.
 
@@ -197,6 +206,8 @@ def a1_response(
     dps : int, optional
         If given, solve with mpmath at this many decimal digits and return
         ``mpmath.mpc`` values.
+    drag : {"physics", "printed"}
+        A1-1's drag term (:func:`a1_system`).
 
     Returns
     -------
@@ -210,6 +221,7 @@ def a1_response(
         "thrust_coupling": thrust_coupling,
         "nozzle_coupling": nozzle_coupling,
         "input": input,
+        "drag": drag,
     }
     if dps is None:
         pc = complex(p)

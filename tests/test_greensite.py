@@ -137,7 +137,11 @@ def test_integer_time_uses_the_row(t: int) -> None:
     assert mode.lambda_rg == mode.lambda_ig
     assert _close(mode.lambda_g, -4.65 / 23.0 * mode.phi_g)
     assert _close(v.aero["CNa_qS"], -row["A6"] * inertia / 10.39)
-    assert _close(v.aero["a_x"], row["Tc"] / m)
+    # issue 13: a_x is dV/dt = (Tc + CD_qS)/m - g cos(beta) (the data's a3 =
+    # Tc/m is the sensed acceleration; CD_qS = 0, beta = 0 assumed), no longer
+    # Tc/m
+    assert _close(v.aero["a_x"], row["Tc"] / m - 9.81)
+    assert _close(v.aero["a_x"], row["a3"] - 9.81)
     v_expected = prof["V"][1] if t == 0 else row["V"]
     assert v.aero["V"] == v_expected
 

@@ -544,8 +544,10 @@ def test_an_unexpected_value_error_is_one_line(capsys, monkeypatch) -> None:
     monkeypatch.setattr(report, "analyze_json", fail)
     code, out, err = run_cli(["analyze", HOSTILE_DIR / "one_mode.toml", "--json"],
                              capsys)
-    assert code == 1 and out == "" and err.count("\n") == 1
-    assert "the float64 route failed (ValueError: array must not" in err
+    errors = [line for line in err.splitlines()
+              if not line.startswith("booster-sym: warning: ")]  # the load's warnings
+    assert code == 1 and out == "" and len(errors) == 1, err
+    assert "the float64 route failed (ValueError: array must not" in errors[0]
 
 
 def test_a_failed_report_leaves_no_directory(tmp_path, capsys, monkeypatch) -> None:

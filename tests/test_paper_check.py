@@ -53,7 +53,8 @@ def test_a_stale_erratum_is_caught(monkeypatch):
 
 
 def test_errata_records_are_complete():
-    kinds = {"ocr", "typo", "garbled", "interpretation"}
+    # issue 13 adds the kind "physics" (A-1 against a multibody model)
+    kinds = {"ocr", "typo", "garbled", "interpretation", "physics"}
     errata = pc.load_errata()
     assert len(errata) >= 20
     for e in errata:

@@ -185,7 +185,10 @@ def test_residual(inp: str, flags: dict) -> None:
         r = a1_response(P, p, input=inp, **flags)
         x = np.array([r[k] for k in names[:7]] + r["q"] + [r["delta"]])
         scale = np.abs(A) @ np.abs(x) + np.abs(b)
-        assert np.all(np.abs(A @ x - b) <= 1e-12 * scale)
+        # issue 13: with the physics drag sign in A1-1 these random data round
+        # to 1.08e-12 in the A1-2 row (1e-12 before, with the printed sign):
+        # a backward error of a few ulps of an 11 x 11 solve either way
+        assert np.all(np.abs(A @ x - b) <= 1e-11 * scale)
     if flags:
         return
     T, m, I, l_g, m_n, l_n, I_n = (
@@ -194,7 +197,9 @@ def test_residual(inp: str, flags: dict) -> None:
     CN, CD, l_p, gc = P["CNa_qS"], P["CD_qS"], P["l_p"], P["g_cos_beta"]
     I_E, md = I_n + m_n * l_n * l_g, P["modes"]
     for p in random_p(11, 3):
-        r = a1_response(P, p, input=inp)
+        # the scalar residuals below are the printed A-1 (with A1-1's printed
+        # (CNa + CD) w, erratum A1-1-drag-sign): solve the printed form (issue 13)
+        r = a1_response(P, p, input=inp, drag="printed")
         az, al, th, v, w, d = (
             r[k] for k in ("a_z", "alpha", "theta", "v", "w", "delta")
         )
