@@ -62,7 +62,8 @@ from booster_sym import __version__
 __all__ = ["main", "build_parser"]
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
-_VEHICLE_HELP = "vehicle TOML file (default: the built-in example)"
+_VEHICLE_HELP = ("vehicle TOML file or shipped vehicle name (default: the built-in "
+                 "example)")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -259,9 +260,16 @@ def _json(doc: dict) -> str:
 
 
 def _vehicle(path):
-    """Load the vehicle; its validation warnings go to stderr, one line each."""
-    from booster_sym.vehicle import builtin_vehicle, load_vehicle
+    """Load the vehicle; its validation warnings go to stderr, one line each.
 
+    ``None`` is the built-in example; a name of a shipped vehicle that is not
+    a file (``greensite_t072``, ``example_shapes``) is that vehicle.
+    """
+    from booster_sym._shipped import is_path
+    from booster_sym.vehicle import builtin_names, builtin_vehicle, load_vehicle
+
+    if path is not None and not is_path(str(path)) and str(path) in builtin_names():
+        return _with_warnings(lambda: builtin_vehicle(str(path)))
     return _with_warnings(lambda: builtin_vehicle() if path is None
                           else load_vehicle(path))
 

@@ -322,13 +322,7 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
 
         if args.step is not None:
             raise ProfileError("--step", "--step", "only with a flight profile")
-        from booster_sym._shipped import is_path
-        from booster_sym.vehicle import builtin_names, builtin_vehicle
-
-        if not is_path(args.source) and args.source in builtin_names():
-            vehicle = with_warnings(lambda: builtin_vehicle(args.source))
-        else:
-            vehicle = _vehicle(args.source)
+        vehicle = _vehicle(args.source)
         controller = with_warnings(lambda: find_controller(args.controller))
         task = MonteCarlo.from_vehicle(vehicle, controller, dispersion, **kw)
     try:

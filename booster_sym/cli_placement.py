@@ -33,7 +33,8 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
     pp = sub.add_parser("placement", help="gyro stations: verdicts and margins over "
                         "a grid of rate and integrating gyro stations")
     pp.add_argument("vehicle", help="vehicle TOML file with mode-shape tables "
-                    "(stations, phi, lambda in each [[modes]])")
+                    "(stations, phi, lambda in each [[modes]]), or a shipped one "
+                    "('example_shapes')")
     pp.add_argument("--controller", required=True, metavar="CTRL")
     pp.add_argument("--rate-stations", default=None, metavar="A:B[:N]",
                     help="rate-gyro stations, m from the c.m. toward the nose "
@@ -141,12 +142,13 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     """
     from pathlib import Path
 
+    from booster_sym.cli import _vehicle
     from booster_sym.controller import find_controller
-    from booster_sym.modeshape import load_vehicle_with_shapes
     from booster_sym.placement import placement, placement_json, write_placement_plot
     from booster_sym.vehicle import VehicleError
 
-    vehicle, shapes = with_warnings(lambda: load_vehicle_with_shapes(args.vehicle))
+    vehicle = _vehicle(args.vehicle)
+    shapes = list(vehicle.shapes)
     controller = with_warnings(lambda: find_controller(args.controller))
     n = len(vehicle.modes)
     if n == 0:

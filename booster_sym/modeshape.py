@@ -26,14 +26,16 @@ import os
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from booster_sym.vehicle import VehicleError, VehicleWarning
 
-__all__ = ["ModeShape", "SHAPE_KEYS", "SLOPE_TOLERANCE", "load_vehicle_with_shapes",
-           "parse_shapes", "split_shapes", "beam_shapes"]
+__all__ = ["ModeShape", "SHAPE_KEYS", "SLOPE_TOLERANCE", "check_shapes",
+           "load_vehicle_with_shapes", "split_shapes", "beam_shapes",
+           "example_shapes_toml"]
 
 SHAPE_KEYS = ("stations", "phi", "lambda")
 """The keys of a mode-shape table inside a ``[[modes]]`` entry."""
@@ -197,7 +199,22 @@ def split_shapes(data: Mapping[str, Any], file: str
     return data, shapes
 
 
-def _check(vehicle: Any, shapes: Sequence[ModeShape | None], file: str) -> None:
+def check_shapes(vehicle: Any, file: str) -> None:
+    """Warn where a mode's shape table is inconsistent (slopes, gimbal values).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        With its :attr:`~booster_sym.vehicle.Vehicle.shapes`.
+    file : str
+        Named in the warnings.
+
+    Warns
+    -----
+    VehicleWarning
+        ``slope-inconsistent``, ``gimbal-shape``.
+    """
+    shapes = vehicle.shapes
     for i, (shape, mode) in enumerate(zip(shapes, vehicle.modes, strict=False),
                                       start=1):
         if shape is None:
@@ -208,7 +225,7 @@ def _check(vehicle: Any, shapes: Sequence[ModeShape | None], file: str) -> None:
                 file, f"modes[{i}].lambda", f"the tabulated slopes differ from the "
                 f"derivative of the deflections by {100 * bad:.0f} % of the largest "
                 "slope: check the sign convention (d phi/dx, x toward the nose)",
-                "slope-inconsistent"), stacklevel=3)
+                "slope-inconsistent"), stacklevel=4)
         lo, hi = shape.span()
         xg = -float(vehicle.l_g)
         if lo <= xg <= hi:
@@ -220,28 +237,7 @@ def _check(vehicle: Any, shapes: Sequence[ModeShape | None], file: str) -> None:
                     warnings.warn(VehicleWarning(
                         file, f"modes[{i}].{name}", f"the shape table gives "
                         f"{got:.4g} at the gimbal (x = -l_g), the mode {want:.4g}",
-                        "gimbal-shape"), stacklevel=3)
-
-
-def parse_shapes(data: Mapping[str, Any], file: str) -> tuple[Any, list]:
-    """A vehicle and its mode shapes from a parsed document.
-
-    Parameters
-    ----------
-    data : mapping
-    file : str
-
-    Returns
-    -------
-    vehicle : Vehicle
-    shapes : list of ModeShape or None
-    """
-    from booster_sym.vehicle import vehicle_from_dict
-
-    rest, shapes = split_shapes(data, file)
-    vehicle = vehicle_from_dict(rest, file)
-    _check(vehicle, shapes, file)
-    return vehicle, shapes
+                        "gimbal-shape"), stacklevel=4)
 
 
 def load_vehicle_with_shapes(path: str | os.PathLike[str]) -> tuple[Any, list]:
@@ -255,15 +251,16 @@ def load_vehicle_with_shapes(path: str | os.PathLike[str]) -> tuple[Any, list]:
     -------
     vehicle : Vehicle
     shapes : list of ModeShape or None
+        Per mode (empty when no mode has a table).
 
     Raises
     ------
     VehicleError
     """
-    from booster_sym.vehicle import _loads, _read_file
+    from booster_sym.vehicle import load_vehicle
 
-    file, raw = _read_file(path)
-    return parse_shapes(_loads(raw, file), file)
+    vehicle = load_vehicle(path)
+    return vehicle, list(vehicle.shapes)
 
 
 def beam_shapes(length: float, cm: float, n: int, stations: Sequence[float],
@@ -304,3 +301,73 @@ def beam_shapes(length: float, cm: float, n: int, stations: Sequence[float],
         c = 1.0 if scale is None else float(scale[k - 1])
         out.append(ModeShape(x, c * phi, c * dphi))
     return out
+
+
+EXAMPLE_LENGTH = 40.0
+"""Length (m) of the free-free beam behind the example's mode shapes."""
+
+EXAMPLE_GYROS = (5.0, 12.0)
+"""Rate- and integrating-gyro stations (m) of the ``example_shapes`` vehicle."""
+
+
+def example_shapes_toml() -> str:
+    """The shipped ``example_shapes`` vehicle: the example with tabulated beam shapes.
+
+    The built-in example's booster and modes (frequencies, damping); the
+    shapes of a free-free uniform beam of :data:`EXAMPLE_LENGTH` with the
+    gimbal (``x = -l_g``) at its aft end, scaled to the example's ``phi_g``,
+    tabulated every metre; ``lambda_g`` is the table's at the gimbal and the
+    gyros sit at :data:`EXAMPLE_GYROS`.
+
+    Returns
+    -------
+    str
+        TOML (``python -m booster_sym.modeshape`` writes it into
+        ``booster_sym/data/vehicles/example_shapes.toml``).
+    """
+    import tomli_w
+
+    from booster_sym.model import AERO_KEYS, BOOSTER_KEYS
+    from booster_sym.vehicle import builtin_vehicle
+
+    v = builtin_vehicle("example")
+    values = v.values()
+    lg = float(v.l_g)
+    stations = np.linspace(-lg, EXAMPLE_LENGTH - lg, int(EXAMPLE_LENGTH) + 1)
+    doc: dict[str, Any] = {
+        "name": "example_shapes",
+        "source": ("The built-in example (booster, nozzle, mode frequencies and "
+                   "damping) with NOTIONAL mode shapes: a free-free uniform beam "
+                   f"of {EXAMPLE_LENGTH:g} m, gimbal at its aft end, scaled to the "
+                   "example's phi_g, tabulated every metre "
+                   "(booster_sym.modeshape.example_shapes_toml); gyros at "
+                   f"{EXAMPLE_GYROS[0]:g} m (rate) and {EXAMPLE_GYROS[1]:g} m "
+                   "(integrating) from the c.m.")}
+    for k in list(BOOSTER_KEYS) + list(AERO_KEYS):
+        doc[k] = float(values[k])
+    beams = beam_shapes(EXAMPLE_LENGTH, lg, len(v.modes), stations)
+    modes = []
+    for m, b in zip(v.modes, beams, strict=True):
+        c = m.phi_g / float(b.phi[0])
+        s = ModeShape(stations, c * b.phi, c * b.slope)
+        modes.append({"omega": m.omega, "zeta": m.zeta, "phi_g": float(s.phi[0]),
+                      "lambda_g": float(s.slope[0]),
+                      "lambda_rg": float(s.slope_at(EXAMPLE_GYROS[0])),
+                      "lambda_ig": float(s.slope_at(EXAMPLE_GYROS[1])),
+                      "stations": [round(float(x), 6) for x in stations],
+                      "phi": [float(x) for x in s.phi],
+                      "lambda": [float(x) for x in s.slope]})
+    doc["modes"] = modes
+    head = ("# Generated by `python -m booster_sym.modeshape` "
+            "(booster_sym.modeshape.example_shapes_toml): the built-in example\n"
+            "# with tabulated free-free beam mode shapes, for `booster-sym "
+            "placement`.\n")
+    return head + tomli_w.dumps(doc)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    from booster_sym._shipped import shipped_dir
+
+    target = Path(str(shipped_dir("vehicles"))) / "example_shapes.toml"
+    target.write_text(example_shapes_toml(), encoding="utf-8")
+    print(f"wrote {target}")

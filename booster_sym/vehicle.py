@@ -157,6 +157,14 @@ DEGENERATE_CASES: dict[str, str] = {
                          "factor cancels in the locus step)",
     "export-mismatch": "an exported function's zeros and poles reproduce it only "
                        "approximately (ill-conditioned zeros)",
+    "zeros-by-mpmath": "the float route lost finite zeros (a domain corner): the "
+                       "zeros come from the mpmath route, a note says so",
+    "zeros-missing": "the float route lost finite zeros and the mpmath route "
+                     "failed too: the zero set is incomplete",
+    "slope-inconsistent": "a mode-shape table's slopes disagree with the "
+                          "derivative of its deflections",
+    "gimbal-shape": "a mode-shape table disagrees with the mode's phi_g or "
+                    "lambda_g at the gimbal (x = -l_g)",
     "a_x-sensed": "a_x equals the sensed acceleration (T + CD_qS)/m with "
                   "g_cos_beta != 0: A1-2's a_x is dV/dt = (T + CD_qS)/m - "
                   "g_cos_beta (a warning only; the value is used as given)",
@@ -351,6 +359,10 @@ class Vehicle:
         Free text: where the numbers come from.
     path : str
         The file the vehicle came from, or ``"<built-in:NAME>"``.
+    shapes : tuple of ModeShape or None
+        Per mode its shape table (``stations``, ``phi``, ``lambda`` in the
+        ``[[modes]]`` entry: :mod:`booster_sym.modeshape`), None where it has
+        none; empty when no mode has one.
 
     Notes
     -----
@@ -374,6 +386,7 @@ class Vehicle:
     aero: dict[str, float] = field(default_factory=_default_aero, hash=False)
     source: str = ""
     path: str = "<dict>"
+    shapes: tuple = field(default=(), hash=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         """Store floats, a tuple of modes and all six aero keys."""
@@ -958,16 +971,23 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str, *,
             f"{len(raw_modes)} modes: at most {MAX_MODES} (the limit of every "
             "command; the Python API has none)",
         )
+    from booster_sym.modeshape import check_shapes, split_shapes
+
+    stripped, shapes = split_shapes({"modes": list(raw_modes)}, file)
     modes = tuple(
-        _parse_mode(file, i, entry) for i, entry in enumerate(raw_modes, start=1)
+        _parse_mode(file, i, entry)
+        for i, entry in enumerate(stripped["modes"], start=1)
     )
 
     vehicle = Vehicle(
-        name=name, modes=modes, aero=aero, source=source, path=file, **booster
+        name=name, modes=modes, aero=aero, source=source, path=file,
+        shapes=tuple(shapes) if any(x is not None for x in shapes) else (),
+        **booster
     )
     if domain:
         check_domain(vehicle, file)
     _degeneracy_warnings(vehicle, file)
+    check_shapes(vehicle, file)
     return vehicle
 
 

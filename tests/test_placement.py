@@ -173,3 +173,28 @@ def test_cli(shaped, tmp_path, capsys) -> None:
         code, out, err = run(capsys, "placement", *argv, "--controller", "example")
         assert code == 2, argv
         assert field in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_shipped_shapes_vehicle_is_its_generator() -> None:
+    from booster_sym._shipped import shipped_bytes
+    from booster_sym.modeshape import example_shapes_toml
+
+    _, raw = shipped_bytes("vehicles", "example_shapes")
+    assert raw.decode("utf-8") == example_shapes_toml()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # consistent tables: no warning
+        v = builtin_vehicle("example_shapes")
+    assert len(v.shapes) == 3
+    for m, s in zip(v.modes, v.shapes, strict=True):
+        assert s.deflection(-v.l_g) == pytest.approx(m.phi_g, rel=1e-12)
+        assert s.slope_at(5.0) == pytest.approx(m.lambda_rg, rel=1e-12)
+        assert s.slope_at(12.0) == pytest.approx(m.lambda_ig, rel=1e-12)
+
+
+def test_every_command_reads_a_vehicle_with_shapes(capsys) -> None:
+    code, out, err = run(capsys, "analyze", "example_shapes", "--json")
+    assert code == 0 and json.loads(out)["vehicle"] == "example_shapes"
+    code, out, err = run(capsys, "placement", "example_shapes", "--controller",
+                         "example", "--rate-stations=-9:20:5",
+                         "--integrating-stations=-9:20:3", "--json")
+    assert code == 0 and json.loads(out)["recommended"] is not None
