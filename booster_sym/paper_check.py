@@ -43,7 +43,7 @@ __all__ = ["KINDS", "Erratum", "Comparison", "CheckReport", "load_errata",
 
 FAILING = ("UNRECORDED", "STALE", "MISMATCH")
 
-KINDS = ("ocr", "typo", "garbled", "interpretation", "physics")
+KINDS = ("ocr", "typo", "garbled", "interpretation", "physics", "claim")
 """The kinds of erratum records (see ``booster_sym/paper/errata.toml``)."""
 
 PAPER = "booster_sym.paper"
@@ -70,7 +70,9 @@ class Erratum:
         ``"interpretation"`` (a reading the engine had to choose) or
         ``"physics"`` (A-1 itself disagrees with the physics it models:
         :attr:`printed` is the print, :attr:`derived` the physics,
-        :attr:`check` the derivation that shows it).
+        :attr:`check` the derivation that shows it) or ``"claim"`` (a
+        statement about typical vehicles stated as a fact: :attr:`derived`
+        is the exact condition and how often it holds).
     printed : str
         What is printed, as machine-read.
     derived : str

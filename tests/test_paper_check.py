@@ -53,8 +53,9 @@ def test_a_stale_erratum_is_caught(monkeypatch):
 
 
 def test_errata_records_are_complete():
-    # issue 13 adds the kind "physics" (A-1 against a multibody model)
-    kinds = {"ocr", "typo", "garbled", "interpretation", "physics"}
+    # issue 13 adds the kind "physics" (A-1 against a multibody model), issue 12
+    # the kind "claim" (statements about typical vehicles, measured)
+    kinds = {"ocr", "typo", "garbled", "interpretation", "physics", "claim"}
     errata = pc.load_errata()
     assert len(errata) >= 20
     for e in errata:
@@ -115,3 +116,11 @@ def test_ten_modes_derive_and_check(capsys):
     assert data["check"]["ok"]
     assert {f"S_q_{i}" for i in range(1, 11)} <= set(data["fig2"])
     assert {f"A2-4_{i}" for i in range(1, 11)} <= set(data["A2"])
+
+
+def test_claims_are_recorded():
+    ids = {e.id: e for e in pc.load_errata() if e.kind == "claim"}
+    assert {"claim-tail-wags-dog-ordering", "claim-observation-3-direction",
+            "claim-lateral-control-SR", "claim-observation-4-damping"} <= set(ids)
+    for e in ids.values():
+        assert "tests/test_observations.py" in e.check
