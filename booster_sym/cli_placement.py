@@ -35,7 +35,9 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
     pp.add_argument("vehicle", help="vehicle TOML file with mode-shape tables "
                     "(stations, phi, lambda in each [[modes]]), or a shipped one "
                     "('example_shapes')")
-    pp.add_argument("--controller", required=True, metavar="CTRL")
+    pp.add_argument("--controller", required=True, metavar="CTRL",
+                    help="controller file or shipped name; with --profile also "
+                         "'greensite' (the autopilot scheduled in time)")
     pp.add_argument("--rate-stations", default=None, metavar="A:B[:N]",
                     help="rate-gyro stations, m from the c.m. toward the nose "
                          "(default: the tables' span, 41 points); with --blend "
@@ -46,6 +48,12 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
                          "the blend ratio")
     pp.add_argument("--shift", type=float, default=0.0, metavar="DX",
                     help="robustness: the mode shapes moved by -DX and +DX (m)")
+    pp.add_argument("--profile", default=None, metavar="PROFILE",
+                    help="along a flight: the profile's vehicle at --times (the "
+                         "shapes drifting by --shift over the flight); the worst "
+                         "time counts")
+    pp.add_argument("--times", default=None, metavar="T1,T2,...",
+                    help="with --profile (default: 5 times over the profile)")
     pp.add_argument("--level", "--model", dest="level",
                     choices=("simplified", "approximate"), default="simplified")
     pp.add_argument("--gain-margin", type=float, default=6.0, metavar="DB")
@@ -109,16 +117,19 @@ def placement_text(doc: dict) -> str:
     lines.append(f"recommended: {first}, integrating gyro at "
                  f"{r['integrating_station']:.4g} m (worst-mode margin / "
                  f"requirement {r['worst_normalized_margin']:.3g}"
-                 + (f"; {r['worst_normalized_margin_shifted']:.3g} with the shapes "
+                 + (f"; {r['worst_normalized_margin_shifted']:.3g} at the worst "
+                    "time of the flight" if doc.get("profile") else
+                    f"; {r['worst_normalized_margin_shifted']:.3g} with the shapes "
                     f"moved by +-{doc['shift']:g} m" if doc["shift"] else "") + ")")
     for a in r["margins"]:
+        label = (f"t = {a['t']:g} s" if "t" in a else f"shift {a['shift']:+g} m")
         parts = []
         for x in a["modes"]:
             value = float("nan") if x["margin"] is None else x["margin"]
             unit = " dB" if x["stabilization"] == "gain" else " deg"
             parts.append(f"mode {x['mode']} {x['stabilization']} {value:.3g}{unit}")
         verdict = "stable" if a["stable"] else "UNSTABLE"
-        lines.append(f"  shift {a['shift']:+g} m: {verdict}; {', '.join(parts)}")
+        lines.append(f"  {label}: {verdict}; {', '.join(parts)}")
     return "\n".join(lines)
 
 
@@ -149,7 +160,12 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
 
     vehicle = _vehicle(args.vehicle)
     shapes = list(vehicle.shapes)
-    controller = with_warnings(lambda: find_controller(args.controller))
+    if args.controller == "greensite" and args.profile is not None:
+        from booster_sym.sweep import greensite_schedule
+
+        controller = greensite_schedule  # the autopilot scheduled in time
+    else:
+        controller = with_warnings(lambda: find_controller(args.controller))
     n = len(vehicle.modes)
     if n == 0:
         raise VehicleError(vehicle.path, "modes", "no bending modes to place gyros for")
@@ -182,11 +198,33 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     if blend and (rs[0] < 0 or rs[-1] > 1):
         raise VehicleError("--rate-stations", "--rate-stations", "blend ratios must "
                            "be in [0, 1]")
+    profile = times = None
+    if args.profile is not None:
+        from booster_sym.profile import ProfileError, find_profile
+
+        profile = with_warnings(lambda: find_profile(args.profile))
+        if profile.n_modes != n:
+            raise ProfileError(profile.path, "modes", f"{profile.n_modes} modes, the "
+                               f"vehicle's shape tables {n}")
+        if args.times is not None:
+            try:
+                times = [float(x) for x in args.times.split(",")]
+            except ValueError:
+                raise VehicleError("--times", "--times", f"expected numbers T1,T2,..."
+                                   f", got {args.times!r}") from None
+            lo_t, hi_t = float(profile.times[0]), float(profile.times[-1])
+            if not all(math.isfinite(x) and lo_t <= x <= hi_t for x in times):
+                raise VehicleError("--times", "--times", f"within the profile "
+                                   f"({lo_t:g} ... {hi_t:g} s)")
+    elif args.times is not None:
+        raise VehicleError("--times", "--times", "only with --profile")
     result = with_warnings(lambda: placement(
         vehicle, shapes, controller, rs, xs, blend=blend, shift=args.shift,
         level=args.level, gain_margin_db=args.gain_margin,
-        phase_margin_deg=args.phase_margin), vehicle.path)
+        phase_margin_deg=args.phase_margin, profile=profile, times=times),
+        vehicle.path)
     doc = placement_json(result)
+    doc["profile"] = None if profile is None else profile.name
     files = []
     if args.out:
         from booster_sym._io import atomic_write_text

@@ -17,7 +17,9 @@ The recommended stations maximize the worst normalized margin among the
 stable pairs; with ``shift > 0`` they maximize its minimum over the mode
 shapes moved by ``-shift, 0, +shift`` along the vehicle (the stations of the
 mode nodes and antinodes drift along a flight as propellant burns), and the
-margins at the recommended stations are reported for each shift.
+margins at the recommended stations are reported for each shift. With a
+flight profile the vehicle is the profile's at several times, the shapes
+drifting by ``shift`` over the flight, and the worst over the times counts.
 
 Blending two rate gyros (the usual remedy): ``blend = (x_a, x_b)`` senses
 ``(1 - beta) lambda_i(x_a) + beta lambda_i(x_b)``, and the map's first axis
@@ -66,8 +68,9 @@ class Placement:
     recommended : tuple of int or None
         ``(r, i)`` indices, None when no pair is stable.
     at_recommended : list of dict
-        Per shift (``-shift, 0, +shift``): ``shift``, ``stable``, ``worst``,
-        ``modes`` (``mode``, ``stabilization``, ``margin``, ``meets``).
+        Per shift (``-shift, 0, +shift``; with a profile per time, key ``t``):
+        ``shift``, ``stable``, ``worst``, ``modes`` (``mode``,
+        ``stabilization``, ``margin``, ``meets``).
     blend : tuple of float or None
         ``(x_a, x_b)`` when the first axis is the blend ratio.
     shift : float
@@ -124,7 +127,8 @@ def placement(vehicle: Any, shapes: Sequence[ModeShape | None],
               integrating_stations: Sequence[float] | np.ndarray,
               blend: tuple[float, float] | None = None, shift: float = 0.0,
               level: str = "simplified", gain_margin_db: float = 6.0,
-              phase_margin_deg: float = 30.0) -> Placement:
+              phase_margin_deg: float = 30.0, profile: Any = None,
+              times: Sequence[float] | np.ndarray | None = None) -> Placement:
     """The loop's verdicts for every pair of gyro stations (or blend ratio).
 
     Parameters
@@ -145,6 +149,14 @@ def placement(vehicle: Any, shapes: Sequence[ModeShape | None],
     level : {"simplified", "approximate"}
     gain_margin_db, phase_margin_deg : float
         Requirements.
+    profile : Profile, optional
+        Along a flight: at each of ``times`` the profile's vehicle (its mode
+        frequencies, gimbal data, booster) with the gyro slopes from the
+        shapes moved by ``shift (t - t_0)/(t_1 - t_0)`` (the shapes drift
+        by ``shift`` over the flight); the margins are the worst over the
+        times, and the recommended stations maximize that.
+    times : array_like, optional
+        With a profile (default: 5 times from its first to its last row).
 
     Returns
     -------
@@ -178,9 +190,8 @@ def placement(vehicle: Any, shapes: Sequence[ModeShape | None],
     if blend is not None and (np.any(rs < 0) or np.any(rs > 1)):
         raise ValueError("blend ratios must be in [0, 1]")
     R, I_ = len(rs), len(xs)
-    shifts = [0.0] + ([-abs(shift), abs(shift)] if shift else [])
-    results = []
-    for dx in shifts:
+
+    def sensed(dx: float) -> tuple[np.ndarray, np.ndarray]:
         ig = _sensed(shapes, xs, dx)                        # (I, n)
         if blend is None:
             rg = _sensed(shapes, rs, dx)                    # (R, n)
@@ -188,10 +199,33 @@ def placement(vehicle: Any, shapes: Sequence[ModeShape | None],
             a = _sensed(shapes, np.array([blend[0]]), dx)[0]
             b = _sensed(shapes, np.array([blend[1]]), dx)[0]
             rg = (1 - rs)[:, None] * a[None, :] + rs[:, None] * b[None, :]
-        lam_rg = np.repeat(rg, I_, axis=0)
-        lam_ig = np.tile(ig, (R, 1))
-        results.append(_evaluate(values, n, controller, lam_rg, lam_ig, level,
-                                 gain_margin_db, phase_margin_deg))
+        return np.repeat(rg, I_, axis=0), np.tile(ig, (R, 1))
+
+    results = []
+    if profile is None:
+        shifts = [0.0] + ([-abs(shift), abs(shift)] if shift else [])
+        for dx in shifts:
+            lam_rg, lam_ig = sensed(dx)
+            results.append(_evaluate(values, n, controller, lam_rg, lam_ig, level,
+                                     gain_margin_db, phase_margin_deg))
+    else:
+        if profile.n_modes != n:
+            raise ValueError(f"the profile has {profile.n_modes} modes, the vehicle "
+                             f"{n}")
+        t = (np.linspace(profile.times[0], profile.times[-1], 5) if times is None
+             else np.asarray(times, dtype=float))
+        span = float(t[-1] - t[0]) or 1.0
+        shifts = [float(shift * (x - t[0]) / span) for x in t]
+        from booster_sym.sweep import controller_at
+
+        for x, dx in zip(t, shifts, strict=True):
+            row = profile.at(float(x))
+            lam_rg, lam_ig = sensed(dx)
+            results.append(_evaluate(profile.vehicle_values(row), n,
+                                     controller_at(controller, profile, float(x), row),
+                                     lam_rg, lam_ig, level, gain_margin_db,
+                                     phase_margin_deg))
+        shifts = [float(x) for x in t]  # reported per time
     nom = results[0]
     stable = nom["stable"].reshape(R, I_)
     worst = nom["worst"].reshape(R, I_)
@@ -204,7 +238,8 @@ def placement(vehicle: Any, shapes: Sequence[ModeShape | None],
         rec = tuple(int(v) for v in np.unravel_index(np.argmax(score), score.shape))
         k = rec[0] * I_ + rec[1]
         for dx, r in zip(shifts, results, strict=True):
-            at.append({"shift": dx, "stable": bool(r["stable"][k]),
+            key = "t" if profile is not None else "shift"
+            at.append({key: dx, "stable": bool(r["stable"][k]),
                        "worst": float(r["worst"][k]),
                        "modes": [{"mode": i + 1,
                                   "stabilization": "gain" if r["gain"][k, i]

@@ -198,3 +198,34 @@ def test_every_command_reads_a_vehicle_with_shapes(capsys) -> None:
                          "example", "--rate-stations=-9:20:5",
                          "--integrating-stations=-9:20:3", "--json")
     assert code == 0 and json.loads(out)["recommended"] is not None
+
+
+def test_along_a_flight_the_worst_time_counts(tmp_path) -> None:
+    """Greensite's flight, one beam-shaped mode drifting 1 m: each time by hand."""
+    from booster_sym.profile import find_profile
+    from booster_sym.sweep import controller_at, greensite_schedule
+
+    profile = find_profile("greensite")
+    v = builtin_vehicle("greensite_t072")
+    st = np.linspace(-v.l_g, 40.0 - v.l_g, 41)
+    (b,) = beam_shapes(40.0, v.l_g, 1, st)
+    shape = ModeShape(st, b.phi, b.slope)
+    rs, xs = np.linspace(-8.0, 20.0, 5), np.linspace(-8.0, 20.0, 4)
+    times = [20.0, 72.0, 130.0]
+    p = placement(v, [shape], greensite_schedule, rs, xs, shift=1.0,
+                  profile=profile, times=times)
+    r, i = p.recommended
+    assert [a["t"] for a in p.at_recommended] == times
+    worst = []
+    for t in times:
+        dx = 1.0 * (t - times[0]) / (times[-1] - times[0])
+        values = profile.vehicle_values(profile.at(t))
+        values["lambda_rg_1"] = float(shape.slope_at(rs[r] - dx))
+        values["lambda_ig_1"] = float(shape.slope_at(xs[i] - dx))
+        a = analyze_loop(Loop(BoosterModel.from_values(values),
+                              controller_at(greensite_schedule, profile, t)))
+        m = a["modes"][0]
+        gain = m.stabilization == "gain"
+        margin = m.attenuation_db if gain else m.phase_margin_deg
+        worst.append(margin / (6.0 if gain else 30.0))
+    assert p.worst_shifted[r, i] == pytest.approx(min(worst), abs=1e-3)
