@@ -118,6 +118,13 @@ class MonteCarlo:
         self.dispersion.check_keys(vehicle_keys(self.n_modes),
                                    "the vehicle" if self.times is None
                                    else "the profile")
+        if "SR_rd" in self.dispersion.names and any(
+                getattr(c, "SR_rd", None) is not None for c in self.controllers):
+            from booster_sym.dispersion import DispersionError
+
+            raise DispersionError(self.dispersion.path, "parameters.SR_rd",
+                                  "the controller sets SR_rd, which replaces the "
+                                  "vehicle's: dispersing it would have no effect")
 
     @property
     def n_times(self) -> int:

@@ -273,3 +273,18 @@ def test_single_process_run_imports_no_dask() -> None:
     assert res.returncode == 0, res.stderr
     doc = json.loads(res.stdout)
     assert doc["workers"] is None and doc["samples"] == 20
+
+
+def test_dispersing_an_overridden_key_is_refused() -> None:
+    from booster_sym.dispersion import DispersionError
+
+    spec = {"seed": 1, "parameters": {"SR_rd": {"dist": "normal", "sigma": 0.1}}}
+    with pytest.raises(DispersionError, match="parameters.SR_rd: the controller sets"):
+        MonteCarlo.from_vehicle(builtin_vehicle("greensite_t072"),
+                                find_controller("greensite_t072"),
+                                dispersion_from_dict(spec, "sr.toml"))
+    # without an SR_rd in the controller it is the vehicle's, and it moves
+    t = MonteCarlo.from_vehicle(builtin_vehicle("example"), find_controller("example"),
+                                dispersion_from_dict(spec, "sr.toml"))
+    r = run(t, 20)
+    assert len(np.unique(r.arrays["rigid_phase_margin_deg"])) > 10
