@@ -168,7 +168,7 @@ def test_physics_erratum_recorded_and_kinds_checked(monkeypatch):
     assert "(C_n_alpha - C_D) qS] w" in rec["A1-1-drag-sign"].derived
     assert rec["A1-2-a_x"].kind == rec["A1-8-mode-axis"].kind == "interpretation"
     assert set(paper_check.KINDS) == {"ocr", "typo", "garbled", "interpretation",
-                                      "physics"}
+                                      "physics", "claim"}  # claim: issue 12
     text = ('[[erratum]]\nid = "x"\nwhere = "w"\nkind = "physic"\nprinted = "p"\n'
             'derived = "d"\ncheck = "c"\n')
 
