@@ -59,6 +59,9 @@ __all__ = [
     "INTERMEDIATES",
     "DRAG_FORMS",
     "drag_term_coefficient",
+    "BEYOND_A1",
+    "check_beyond",
+    "beyond_symbols",
 ]
 
 
@@ -114,6 +117,73 @@ INTERMEDIATES: tuple[str, ...] = ("v", "w", "u_g", "psi_g")
 DRAG_FORMS: tuple[str, ...] = ("physics", "printed")
 """The forms of A1-1's ``w`` term: ``(C_n_alpha - C_D) qS`` (physics, default)
 and ``(C_n_alpha + C_D) qS`` (as printed; erratum ``A1-1-drag-sign``)."""
+
+
+BEYOND_A1: tuple[str, ...] = ("modal-aero", "pitch-damping")
+"""Optional terms beyond A-1 (off by default; the full level only):
+
+``"modal-aero"``
+    the lumped normal force acting at the *deflected* centre of pressure: its
+    generalized force ``phi_p_i N`` on each mode (A1-8_i), and the local angle
+    of attack there, ``alpha + w - sum lambda_p_j q_j - sum phi_p_j p q_j / V``
+    (the mode slopes turn the local centre line, the deflection rate is a
+    plunge velocity), in A1-1, A1-3 and A1-8_i;
+``"pitch-damping"``
+    the aerodynamic moment ``Cmq_qSl p (theta + w)`` about the c.m. (A1-3): the
+    pitch-damping derivative times the angular velocity of the rigid centre
+    line.
+
+Both are tagged ``aero`` (so the first assumption drops them with the rest of
+the aerodynamics) and ``beyond:<name>``; both are derived from the multibody
+model of ``derivations/summary_A1.py``. Their constants are
+:func:`beyond_symbols`: ``phi_p_i``, ``lambda_p_i`` and ``Cmq_qSl``.
+"""
+
+
+def check_beyond(beyond: Iterable[str]) -> tuple[str, ...]:
+    """Validate names of terms beyond A-1, in the order of :data:`BEYOND_A1`.
+
+    Parameters
+    ----------
+    beyond : iterable of str
+        Names from :data:`BEYOND_A1`, or ``"all"`` in place of the sequence.
+
+    Returns
+    -------
+    tuple of str
+        The distinct names, in :data:`BEYOND_A1` order.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name.
+    """
+    names = set(BEYOND_A1) if beyond == "all" else set(beyond)
+    unknown = sorted(names - set(BEYOND_A1))
+    if unknown:
+        raise ValueError(f"terms beyond A-1 must be among {BEYOND_A1}, got "
+                         f"{unknown}")
+    return tuple(k for k in BEYOND_A1 if k in names)
+
+
+def beyond_symbols(n: int) -> dict[str, sp.Symbol]:
+    """The constants of the terms beyond A-1 for ``n`` modes, by name.
+
+    Parameters
+    ----------
+    n : int
+        Number of bending modes.
+
+    Returns
+    -------
+    dict of str to sympy.Symbol
+        ``Cmq_qSl`` and, per mode, ``phi_p_i``, ``lambda_p_i``.
+    """
+    out = {"Cmq_qSl": symbol("Cmq_qSl")}
+    for M in modes(n):
+        out[M.phi_p.name] = M.phi_p
+        out[M.lambda_p.name] = M.lambda_p
+    return out
 
 
 def drag_term_coefficient(drag: str = "physics") -> sp.Expr:
@@ -436,7 +506,8 @@ class EquationSummary:
         return {e.label: e.as_eq() for e in self.equations}
 
 
-def equation_summary_A1(n: int, drag: str = "physics") -> EquationSummary:
+def equation_summary_A1(n: int, drag: str = "physics",
+                        beyond: Iterable[str] = ()) -> EquationSummary:
     """Equation Summary A-1 for ``n`` bending modes, every term tagged.
 
     Parameters
@@ -447,6 +518,9 @@ def equation_summary_A1(n: int, drag: str = "physics") -> EquationSummary:
         The form of A1-1's ``w`` term (:func:`drag_term_coefficient`):
         ``(C_n_alpha - C_D) qS`` as the physics gives it, or the printed
         ``(C_n_alpha + C_D) qS`` (erratum ``A1-1-drag-sign``).
+    beyond : iterable of str, default ()
+        Terms beyond A-1 to add (:data:`BEYOND_A1`), tagged ``aero`` and
+        ``beyond:<name>``; none (the default) is the paper's A-1.
 
     Returns
     -------
@@ -456,6 +530,7 @@ def equation_summary_A1(n: int, drag: str = "physics") -> EquationSummary:
         defining ``theta_bar = theta + w``).
     """
     drag_w = drag_term_coefficient(drag)
+    beyond = check_beyond(beyond)
     s = booster_symbols()
     T, m, I, l_g = s["T"], s["m"], s["I"], s["l_g"]
     m_n, l_n, I_n = s["m_n"], s["l_n"], s["I_n"]
@@ -542,4 +617,43 @@ def equation_summary_A1(n: int, drag: str = "physics") -> EquationSummary:
         "A1-10.bar", "Rigid body centre line (nozzle deflected)", "sensor",
         lhs=(_t(1, theta_bar, "kinematic"),),
         rhs=(_t(1, theta, "kinematic"), _t(1, w, "kinematic")), defines=theta_bar))
+    if beyond:
+        extra = _beyond_terms(n, beyond)
+        eqs = [replace(e, rhs=e.rhs + extra[e.label]) if e.label in extra else e
+               for e in eqs]
     return EquationSummary("A-1", n, tuple(eqs))
+
+
+def _beyond_terms(n: int, beyond: tuple[str, ...]) -> dict[str, tuple[Term, ...]]:
+    """Right-side terms beyond A-1, by equation label (:data:`BEYOND_A1`).
+
+    The forms are those of the multibody model of ``derivations/summary_A1.py``
+    (``tests/test_neglected_terms.py`` compares them symbolically): the normal
+    force at the deflected centre of pressure is ``N = C_n_alpha qS alpha_p``
+    with ``alpha_p = alpha + w - sum lambda_p_j q_j + sum phi_p_j p q_j / V``;
+    its part beyond A-1 enters A1-1 as itself and A1-3 times ``-l_p`` (as the
+    printed ``C_n_alpha qS alpha`` terms), and all of ``N`` enters A1-8_i
+    through ``phi_p_i``; the pitch-damping moment is ``Cmq_qSl p (theta + w)``.
+    """
+    s = booster_symbols()
+    CNa, l_p, V = s["CNa_qS"], s["l_p"], s["V"]
+    alpha, theta, w = s["alpha"], s["theta"], s["w"]
+    ms = modes(n)
+    out: dict[str, list[Term]] = {}
+    if "modal-aero" in beyond:
+        tags = ("aero", "beyond:modal-aero")
+        # the local angle of attack's share beyond A-1, per unit CNa_qS
+        local = [(-M.lambda_p + M.phi_p * p / V, M.q) for M in ms]
+        out.setdefault("A1-1", []).extend(_t(CNa * c, q, *tags) for c, q in local)
+        out.setdefault("A1-3", []).extend(
+            _t(-CNa * l_p * c, q, *tags) for c, q in local)
+        for M in ms:
+            out.setdefault(f"A1-8_{M.i}", []).extend(
+                [_t(M.phi_p * CNa, alpha, *tags), _t(M.phi_p * CNa, w, *tags)]
+                + [_t(M.phi_p * CNa * c, q, *tags) for c, q in local])
+    if "pitch-damping" in beyond:
+        tags = ("aero", "beyond:pitch-damping")
+        Cmq = symbol("Cmq_qSl")
+        out.setdefault("A1-3", []).extend(
+            [_t(Cmq * p, theta, *tags), _t(Cmq * p, w, *tags)])
+    return {k: tuple(v) for k, v in out.items()}

@@ -26,10 +26,20 @@ the eliminated A1-1 row only through that term (``w = -(I_E/I) delta``), so
 the printed row is the compiled row evaluated with ``CD_qS`` negated; the other
 rows keep ``CD_qS`` (``tests/test_summary_A1.py`` checks the premise
 symbolically).
+
+Terms beyond A-1 (:data:`booster_sym.equations.BEYOND_A1`: the normal force
+acting through the modes at the centre of pressure, and aerodynamic pitch
+damping) are used where the values carry their constants (``phi_p_i``,
+``lambda_p_i``, ``Cmq_qSl``) and any of them is nonzero: the compiled A-1
+matrices plus the change the extended A-1 makes, which is derived (with sympy,
+only then) by the same elimination and assumptions, once per model. Without
+those constants, or with all of them 0, the model is A-1's, number for number.
+The plunge term ``phi_p p q / V`` is dropped where ``V = 0``.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
@@ -46,12 +56,32 @@ from booster_sym.roots import (
 )
 
 __all__ = ["FullModel", "full_model", "full_zeros_poles", "INPUTS", "OUTPUTS",
-           "DRAG_FORMS"]
+           "DRAG_FORMS", "has_beyond"]
 
 DRAG_FORMS: tuple[str, ...] = ("physics", "printed")
 """A1-1's drag term: the physics (default) or the printed form; the same words
 as :data:`booster_sym.equations.DRAG_FORMS` (not imported: the numeric path
 imports no sympy)."""
+
+_BEYOND_KEY = re.compile(r"(Cmq_qSl|phi_p_\d+|lambda_p_\d+)")
+
+
+def has_beyond(values: Mapping[str, object]) -> bool:
+    """Whether ``values`` carries a nonzero constant of a term beyond A-1.
+
+    Parameters
+    ----------
+    values : mapping of str to float or array_like
+        Vehicle constants by glossary name.
+
+    Returns
+    -------
+    bool
+        True where any of ``Cmq_qSl``, ``phi_p_i``, ``lambda_p_i`` is present
+        and nonzero (anywhere in an array).
+    """
+    return any(_BEYOND_KEY.fullmatch(k) and np.any(np.asarray(x, dtype=float) != 0)
+               for k, x in values.items())
 
 
 
@@ -117,7 +147,11 @@ class FullModel:
         return out
 
     def _evaluate(self, values: Mapping[str, object]) -> np.ndarray:
-        """The compiled (physics) coefficients, shape ``(3, size, size) + batch``."""
+        """The compiled coefficients, shape ``(3, size, size) + batch``.
+
+        The physics form, plus the terms beyond A-1 where ``values`` has them
+        (:func:`has_beyond`).
+        """
         c = self._compiled
         args = [np.asarray(values[a], dtype=float) for a in c.arguments]
         shape = np.broadcast_shapes(*(np.shape(a) for a in args))
@@ -125,7 +159,15 @@ class FullModel:
         out = np.empty((len(flat),) + shape)
         for k, x in enumerate(flat):
             out[k] = x
-        return out.reshape((3, c.size, c.size) + shape)
+        out = out.reshape((3, c.size, c.size) + shape)
+        if has_beyond(values):
+            delta = _beyond_change(self.n_modes, self.input, self.assumptions,
+                                   self.output, self.states, self.rows)
+            extra = delta(values)
+            out = out + extra if extra.shape == out.shape else (
+                np.broadcast_to(out, np.broadcast_shapes(out.shape, extra.shape))
+                + extra)
+        return out
 
     def system_matrix(self, values: Mapping[str, float]) -> np.ndarray:
         """The Rosenbrock matrix coefficients, shape (3, N+1, N+1).
@@ -199,6 +241,74 @@ class FullModel:
         P, pr, _, pb = matrix_polynomial_roots(R[:, :-1, :-1], w, with_bounds=True)
         return (Zeros(z, zr, "full-A1-rosenbrock", error_bounds=zb),
                 Zeros(P, pr, "full-A1-det-M", error_bounds=pb))
+
+
+@cache
+def _beyond_change(n: int, input: str, assumptions: tuple[str, ...], output: str,
+                   states: tuple[str, ...], rows: tuple[str, ...]):
+    """The change of the Rosenbrock coefficients made by the terms beyond A-1.
+
+    The extended A-1 (``equation_summary_A1(n, beyond="all")``) and A-1 itself
+    go through the same elimination and assumptions as the compiled model; the
+    difference of their coefficients, row by row, is lambdified with ``1/V``
+    as its own argument (0 where ``V = 0``). The output row (A1-10) does not
+    change.
+
+    Returns
+    -------
+    callable
+        ``f(values) -> ndarray`` of shape ``(3, size, size) + batch``; the
+        constants beyond A-1 default to 0 where ``values`` lacks them.
+    """
+    import sympy as sp
+
+    from booster_sym.assumptions import apply_assumptions, assumption
+    from booster_sym.eliminate import eliminate
+    from booster_sym.equations import equation_summary_A1
+    from booster_sym.symbols import p, symbol
+
+    chosen = [assumption(a) for a in assumptions]
+    base = apply_assumptions(eliminate(equation_summary_A1(n)), chosen)
+    ext = apply_assumptions(eliminate(equation_summary_A1(n, beyond="all")), chosen)
+    variables = [symbol(k) for k in states] + [symbol(input)]
+    V, inv_V = symbol("V"), sp.Symbol("inv_V")
+    size = len(variables)
+    entries = []
+    for r, lab in enumerate(rows):
+        cb, ce = base[lab].coefficients(), ext[lab].coefficients()
+        for col, var in enumerate(variables):
+            d = sp.cancel(ce.get(var, 0) - cb.get(var, 0))
+            if d == 0:
+                continue
+            d = sp.expand(sp.cancel(d.xreplace({V: 1 / inv_V})))
+            poly = sp.Poly(d, p)
+            if poly.degree() > 2:
+                raise ValueError(f"{lab}: coefficient of {var} has degree > 2 in p")
+            for k, coef in enumerate(reversed(poly.all_coeffs())):
+                if coef != 0:
+                    entries.append((k, r, col, coef))
+    free = sorted(set().union(*(e[3].free_symbols for e in entries)) if entries
+                  else set(), key=lambda x: x.name)
+    fn = sp.lambdify(free, [e[3] for e in entries], "numpy")
+    names = [x.name for x in free]
+
+    def change(values: Mapping[str, object]) -> np.ndarray:
+        args = []
+        for name in names:
+            if name == "inv_V":
+                v = np.asarray(values["V"], dtype=float)
+                args.append(np.divide(1.0, v, out=np.zeros(np.shape(v)),
+                                      where=v != 0))
+            else:
+                args.append(np.asarray(values.get(name, 0.0), dtype=float))
+        shape = np.broadcast_shapes(*(np.shape(a) for a in args)) if args else ()
+        out = np.zeros((3, size, size) + shape)
+        for (k, r, col, _), x in zip(entries, fn(*args) if entries else [],
+                                     strict=True):
+            out[(k, r, col)] = x
+        return out
+
+    return change
 
 
 @cache

@@ -30,6 +30,8 @@ __all__ = [
     "aero_glossary",
     "variable_glossary",
     "mode_glossary",
+    "beyond_glossary",
+    "mode_beyond_glossary",
     "mode",
     "modes",
     "glossary",
@@ -157,6 +159,23 @@ _MODE = (
 )
 
 
+_BEYOND = (
+    ("Cmq_qSl", "aerodynamic pitch-damping derivative M_q = C_m_q q S l^2/V (lumped, "
+     "beyond A-1): pitching moment about the c.m., in the sense of theta, per unit "
+     "angular velocity of the rigid centre line; negative damps; default 0 (A-1)",
+     "N m s/rad", "real", r"C_{m_q} q S l^2 / V"),
+)
+
+_MODE_BEYOND = (
+    ("phi_p", "normalized deflection of mode {i} at the centre of pressure (beyond "
+     "A-1: the normal force acting through the mode; default 0)", "-", "real",
+     r"\phi_{{p_{{{i}}}}}"),
+    ("lambda_p", "normalized slope of mode {i} at the centre of pressure (beyond A-1: "
+     "the mode's slope in the local angle of attack; default 0)", "1/m", "real",
+     r"\lambda_{{p_{{{i}}}}}"),
+)
+
+
 def _entries(table) -> dict[str, SymbolInfo]:
     return {row[0]: SymbolInfo(*row) for row in table}
 
@@ -182,6 +201,40 @@ def aero_glossary() -> dict[str, SymbolInfo]:
         ``CNa_qS, CD_qS, l_p, V, a_x, g_cos_beta``, keyed by symbol name.
     """
     return _entries(_AERO)
+
+
+def beyond_glossary() -> dict[str, SymbolInfo]:
+    """Optional top-level constants of the terms beyond A-1 (default 0).
+
+    Returns
+    -------
+    dict of str to SymbolInfo
+        ``Cmq_qSl``, the pitch-damping derivative (the full level only).
+    """
+    return _entries(_BEYOND)
+
+
+def mode_beyond_glossary(i: int) -> dict[str, SymbolInfo]:
+    """Optional constants of bending mode ``i`` beyond A-1 (default 0).
+
+    Parameters
+    ----------
+    i : int
+        Mode number, 1 or larger.
+
+    Returns
+    -------
+    dict of str to SymbolInfo
+        Keys ``phi_p, lambda_p`` (the mode at the centre of pressure), symbol
+        names with the suffix ``_i``; used by the full level only.
+    """
+    if i < 1:
+        raise ValueError(f"mode numbers start at 1, got {i}")
+    return {
+        base: SymbolInfo(f"{base}_{i}", meaning.format(i=i), unit, sign,
+                         tex.format(i=i))
+        for base, meaning, unit, sign, tex in _MODE_BEYOND
+    }
 
 
 def variable_glossary() -> dict[str, SymbolInfo]:
@@ -280,6 +333,16 @@ class ModeSymbols:
         """
         return {"rg": self.lambda_rg, "ig": self.lambda_ig}[gyro]
 
+    @property
+    def phi_p(self) -> sp.Symbol:
+        """Deflection at the centre of pressure ``phi_p_i`` (beyond A-1)."""
+        return mode_beyond_glossary(self.i)["phi_p"].symbol
+
+    @property
+    def lambda_p(self) -> sp.Symbol:
+        """Slope at the centre of pressure ``lambda_p_i``, 1/m (beyond A-1)."""
+        return mode_beyond_glossary(self.i)["lambda_p"].symbol
+
 
 @cache
 def mode(i: int) -> ModeSymbols:
@@ -332,7 +395,9 @@ def glossary(n: int = 0) -> dict[str, SymbolInfo]:
     Returns
     -------
     dict of str to SymbolInfo
-        Booster, aerodynamic and variable entries, then those of modes 1..n.
+        Booster, aerodynamic and variable entries, then those of modes 1..n;
+        then the optional constants beyond A-1 (:func:`beyond_glossary`, and
+        :func:`mode_beyond_glossary` of modes 1..n).
     """
     out: dict[str, SymbolInfo] = {}
     out.update(booster_glossary())
@@ -340,6 +405,9 @@ def glossary(n: int = 0) -> dict[str, SymbolInfo]:
     out.update(variable_glossary())
     for i in range(1, n + 1):
         out.update({e.name: e for e in mode_glossary(i).values()})
+    out.update(beyond_glossary())
+    for i in range(1, n + 1):
+        out.update({e.name: e for e in mode_beyond_glossary(i).values()})
     return out
 
 
@@ -368,6 +436,8 @@ def symbol(name: str) -> sp.Symbol:
     base, _, idx = name.rpartition("_")
     if idx.isdigit() and int(idx) >= 1 and base in {row[0] for row in _MODE}:
         return mode_glossary(int(idx))[base].symbol
+    if idx.isdigit() and int(idx) >= 1 and base in {row[0] for row in _MODE_BEYOND}:
+        return mode_beyond_glossary(int(idx))[base].symbol
     raise KeyError(f"unknown symbol {name!r}")
 
 

@@ -5,7 +5,10 @@ the glossary (:mod:`booster_sym.symbols`) are required top-level keys; the
 lumped aerodynamic and trajectory constants are optional top-level keys
 (default ``0.0``); bending modes are an array of tables ``[[modes]]``, each
 with ``omega, zeta, phi_g, lambda_g, lambda_rg, lambda_ig``. Zero modes (a
-rigid booster) is legal::
+rigid booster) is legal. Optional keys of the terms beyond A-1 (default
+``0.0``; only the ``full`` level uses them, :data:`booster_sym.equations.BEYOND_A1`):
+``Cmq_qSl`` at top level (after the aero keys) and ``phi_p, lambda_p`` in a
+``[[modes]]`` table (after its required keys)::
 
     name = "example"
     source = "where the numbers come from"
@@ -75,6 +78,8 @@ __all__ = [
     "Vehicle",
     "REQUIRED_KEYS",
     "AERO_KEYS",
+    "BEYOND_KEYS",
+    "MODE_BEYOND_KEYS",
     "MODE_KEYS",
     "mode_key",
     "load_vehicle",
@@ -122,15 +127,29 @@ _MODE_SIGNS: tuple[tuple[str, str], ...] = (
     ("lambda_ig", "real"),
 )
 
+#: Optional keys beyond A-1 (default 0; only the ``full`` level uses them):
+#: top level, and per ``[[modes]]`` table.
+_BEYOND_SIGNS: tuple[tuple[str, str], ...] = (("Cmq_qSl", "real"),)
+_MODE_BEYOND_SIGNS: tuple[tuple[str, str], ...] = (
+    ("phi_p", "real"),
+    ("lambda_p", "real"),
+)
+
 REQUIRED_KEYS: tuple[str, ...] = ("name",) + tuple(k for k, _ in _BOOSTER_SIGNS)
 """Required top-level keys, in checking order."""
 AERO_KEYS: tuple[str, ...] = tuple(k for k, _ in _AERO_SIGNS)
 """Optional aerodynamic/trajectory top-level keys (default ``0.0``)."""
 MODE_KEYS: tuple[str, ...] = tuple(k for k, _ in _MODE_SIGNS)
 """Required keys of each ``[[modes]]`` table."""
+BEYOND_KEYS: tuple[str, ...] = tuple(k for k, _ in _BEYOND_SIGNS)
+"""Optional top-level keys of the terms beyond A-1 (default ``0.0``): the
+pitch-damping derivative ``Cmq_qSl`` (N m s/rad, negative damps)."""
+MODE_BEYOND_KEYS: tuple[str, ...] = tuple(k for k, _ in _MODE_BEYOND_SIGNS)
+"""Optional keys of a ``[[modes]]`` table beyond A-1 (default ``0.0``): the
+deflection ``phi_p`` and slope ``lambda_p`` (1/m) at the centre of pressure."""
 
 _BOOSTER_KEYS: tuple[str, ...] = tuple(k for k, _ in _BOOSTER_SIGNS)
-_OPTIONAL_KEYS: tuple[str, ...] = ("source",) + AERO_KEYS + ("modes",)
+_OPTIONAL_KEYS: tuple[str, ...] = ("source",) + AERO_KEYS + BEYOND_KEYS + ("modes",)
 _TOP_KEYS: tuple[str, ...] = REQUIRED_KEYS + _OPTIONAL_KEYS
 
 DEGENERATE_CASES: dict[str, str] = {
@@ -286,6 +305,11 @@ class Mode:
         Normalized slope at the rate gyro, 1/m.
     lambda_ig : float
         Normalized slope at the rate-integrating gyro, 1/m.
+    phi_p : float, default 0.0
+        Normalized deflection at the centre of pressure (-), beyond A-1: the
+        normal force acting through the mode (the ``full`` level only).
+    lambda_p : float, default 0.0
+        Normalized slope at the centre of pressure, 1/m, beyond A-1.
     """
 
     omega: float
@@ -294,10 +318,12 @@ class Mode:
     lambda_g: float
     lambda_rg: float
     lambda_ig: float
+    phi_p: float = 0.0
+    lambda_p: float = 0.0
 
     def __post_init__(self) -> None:
         """Store every constant as a float."""
-        for key in MODE_KEYS:
+        for key in MODE_KEYS + MODE_BEYOND_KEYS:
             object.__setattr__(self, key, float(getattr(self, key)))
 
     def values(self, i: int) -> dict[str, float]:
@@ -311,9 +337,13 @@ class Mode:
         Returns
         -------
         dict of str to float
-            ``{"omega_i": ..., "zeta_i": ..., ..., "lambda_ig_i": ...}``.
+            ``{"omega_i": ..., "zeta_i": ..., ..., "lambda_ig_i": ...}``, then
+            ``phi_p_i``, ``lambda_p_i`` where nonzero (absent is 0: A-1).
         """
-        return {mode_key(key, i): getattr(self, key) for key in MODE_KEYS}
+        out = {mode_key(key, i): getattr(self, key) for key in MODE_KEYS}
+        out.update({mode_key(key, i): getattr(self, key) for key in MODE_BEYOND_KEYS
+                    if getattr(self, key) != 0.0})
+        return out
 
 
 def mode_key(name: str, i: int) -> str:
@@ -363,6 +393,10 @@ class Vehicle:
         Per mode its shape table (``stations``, ``phi``, ``lambda`` in the
         ``[[modes]]`` entry: :mod:`booster_sym.modeshape`), None where it has
         none; empty when no mode has one.
+    Cmq_qSl : float, default 0.0
+        Pitch-damping derivative beyond A-1 (N m s/rad): the aerodynamic moment
+        about the c.m., in the sense of ``theta``, per unit angular velocity of
+        the rigid centre line; negative damps (the ``full`` level only).
 
     Notes
     -----
@@ -387,9 +421,11 @@ class Vehicle:
     source: str = ""
     path: str = "<dict>"
     shapes: tuple = field(default=(), hash=False, compare=False, repr=False)
+    Cmq_qSl: float = 0.0
 
     def __post_init__(self) -> None:
         """Store floats, a tuple of modes and all six aero keys."""
+        object.__setattr__(self, "Cmq_qSl", float(self.Cmq_qSl))
         for key in _BOOSTER_KEYS:
             object.__setattr__(self, key, float(getattr(self, key)))
         modes = tuple(self.modes)
@@ -426,10 +462,13 @@ class Vehicle:
         dict of str to float
             The booster keys (``T, m, I, ...``), the aero keys and, per mode
             ``i``, ``omega_i, zeta_i, phi_g_i, lambda_g_i, lambda_rg_i,
-            lambda_ig_i``.
+            lambda_ig_i``; the constants beyond A-1 (``Cmq_qSl``, ``phi_p_i``,
+            ``lambda_p_i``) only where nonzero.
         """
         out = {key: getattr(self, key) for key in _BOOSTER_KEYS}
         out.update(self.aero)
+        if self.Cmq_qSl != 0.0:
+            out["Cmq_qSl"] = self.Cmq_qSl
         for i, mode in enumerate(self.modes, start=1):
             out.update(mode.values(i))
         return out
@@ -445,8 +484,13 @@ class Vehicle:
         out: dict[str, Any] = {"name": self.name, "source": self.source}
         out.update({key: getattr(self, key) for key in _BOOSTER_KEYS})
         out.update(self.aero)
+        if self.Cmq_qSl != 0.0:
+            out["Cmq_qSl"] = self.Cmq_qSl
         out["modes"] = [
-            {key: getattr(mode, key) for key in MODE_KEYS} for mode in self.modes
+            {key: getattr(mode, key) for key in MODE_KEYS}
+            | {key: getattr(mode, key) for key in MODE_BEYOND_KEYS
+               if getattr(mode, key) != 0.0}
+            for mode in self.modes
         ]
         return out
 
@@ -564,10 +608,11 @@ def _parse_mode(file: str, i: int, entry: Any) -> Mode:
             where,
             f"each mode must be a table ([[modes]]), got {_describe(entry)}",
         )
-    _check_keys(file, entry, MODE_KEYS, MODE_KEYS, where + ".")
+    _check_keys(file, entry, MODE_KEYS + MODE_BEYOND_KEYS, MODE_KEYS, where + ".")
     numbers = {
         key: _number(file, f"{where}.{key}", entry[key], sign)
-        for key, sign in _MODE_SIGNS
+        for key, sign in _MODE_SIGNS + _MODE_BEYOND_SIGNS
+        if key in entry
     }
     return Mode(**numbers)
 
@@ -737,7 +782,7 @@ class DomainBound:
     @property
     def per_mode(self) -> bool:
         """Whether the bound is checked once per mode."""
-        return self.field in MODE_KEYS
+        return self.field in MODE_KEYS + MODE_BEYOND_KEYS
 
 
 _SPAN = "roots spread beyond what the float64 zero finder resolves"
@@ -790,6 +835,12 @@ DOMAIN: tuple[DomainBound, ...] = (
     DomainBound("lambda_rg", "|lambda_rg|*l_g", (("lambda_rg", 1), ("l_g", 1)), 0.0,
                 1e6, _SPAN),
     DomainBound("lambda_ig", "|lambda_ig|*l_g", (("lambda_ig", 1), ("l_g", 1)), 0.0,
+                1e6, _SPAN),
+    # beyond A-1 (optional)
+    DomainBound("Cmq_qSl", "|Cmq_qSl|*w/(T*l_g)",
+                (("Cmq_qSl", 1), ("w", 1), ("T", -1), ("l_g", -1)), 0.0, 1e6, _SPAN),
+    DomainBound("phi_p", "|phi_p|", (("phi_p", 1),), 0.0, 1e8, _SPAN),
+    DomainBound("lambda_p", "|lambda_p|*l_g", (("lambda_p", 1), ("l_g", 1)), 0.0,
                 1e6, _SPAN),
 )
 
@@ -851,6 +902,7 @@ def check_domain(vehicle: Vehicle, file: str | None = None) -> None:
     file = vehicle.path if file is None else file
     top = {key: getattr(vehicle, key) for key in _BOOSTER_KEYS}
     top.update(vehicle.aero)
+    top["Cmq_qSl"] = vehicle.Cmq_qSl
     log_w = _log10_reference_frequency(vehicle)
 
     def check(bound: DomainBound, values: Mapping[str, float], where: str) -> None:
@@ -880,7 +932,8 @@ def check_domain(vehicle: Vehicle, file: str | None = None) -> None:
     per_mode = []
     for mode in vehicle.modes:
         values = dict(top)
-        values.update({key: getattr(mode, key) for key in MODE_KEYS})
+        values.update({key: getattr(mode, key)
+                       for key in MODE_KEYS + MODE_BEYOND_KEYS})
         per_mode.append(values)
     for bound in DOMAIN:
         if not bound.per_mode:
@@ -890,7 +943,8 @@ def check_domain(vehicle: Vehicle, file: str | None = None) -> None:
             check(bound, values, f"modes[{i}].{bound.field}")
     numbers = list(top.items()) + [
         (f"modes[{i}].{key}", getattr(mode, key))
-        for i, mode in enumerate(vehicle.modes, start=1) for key in MODE_KEYS]
+        for i, mode in enumerate(vehicle.modes, start=1)
+        for key in MODE_KEYS + MODE_BEYOND_KEYS]
     for where, x in numbers:
         if x != 0.0 and abs(x) < sys.float_info.min:
             raise VehicleError(
@@ -954,6 +1008,11 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str, *,
         for key, sign in _AERO_SIGNS
         if key in data
     }
+    beyond = {
+        key: _number(file, key, data[key], sign)
+        for key, sign in _BEYOND_SIGNS
+        if key in data
+    }
 
     raw_modes = data.get("modes", [])
     if not isinstance(raw_modes, (list, tuple)):
@@ -982,7 +1041,7 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str, *,
     vehicle = Vehicle(
         name=name, modes=modes, aero=aero, source=source, path=file,
         shapes=tuple(shapes) if any(x is not None for x in shapes) else (),
-        **booster
+        **booster, **beyond
     )
     if domain:
         check_domain(vehicle, file)

@@ -69,8 +69,8 @@ from pathlib import Path
 import sympy as sp
 from sympy.physics import mechanics as me
 
-from booster_sym.equations import booster_symbols, equation_summary_A1
-from booster_sym.symbols import modes, p
+from booster_sym.equations import booster_symbols, check_beyond, equation_summary_A1
+from booster_sym.symbols import modes, p, symbol
 
 if not __package__:
     # run as a file (`python derivations/summary_A1.py`): the repository root
@@ -104,7 +104,11 @@ _DYNAMIC = ("X", "Z", "theta", "delta")
 
 
 def _paper_symbols() -> dict[str, sp.Symbol]:
-    return booster_symbols()
+    return {**booster_symbols(), "Cmq_qSl": symbol("Cmq_qSl")}
+
+
+def _check_beyond(beyond) -> tuple[str, ...]:
+    return check_beyond(beyond)
 
 
 @dataclass(frozen=True)
@@ -156,8 +160,17 @@ class Multibody:
         return sp.expand(sp.Add(*self.equations[label].values()))
 
 
-def _build(n: int, coordinates: str, mode_axis: str, tagged: bool):
+def _build(n: int, coordinates: str, mode_axis: str, tagged: bool,
+           beyond: tuple[str, ...] = ()):
     """Bodies, loads and Kane's equations of the vehicle.
+
+    ``beyond`` names the terms beyond A-1 to include
+    (:data:`booster_sym.equations.BEYOND_A1`): ``"modal-aero"`` puts the normal
+    force at the deflected centre of pressure ``P' = P + sum phi_p_i q_i``
+    with the angle of attack of the local centre line there (turned by the
+    mode slopes ``-sum lambda_p_i q_i``, and seeing the deflection rate
+    ``sum phi_p_i q_i'``); ``"pitch-damping"`` adds the moment ``Cmq_qSl``
+    times the centre line's angular velocity on the booster body.
 
     ``coordinates`` is ``"paper"`` (the c.m. ``X, Z`` with its velocity in the
     x-axis frame ``A`` as generalized speeds, the x axis's angle ``theta``, the
@@ -211,13 +224,23 @@ def _build(n: int, coordinates: str, mode_axis: str, tagged: bool):
     ncm = G.locatenew("ncm", -l_n * Nz.x)
     gcm = G.locatenew("gcm", -l_n * Fg.x)
     P = C.locatenew("P", l_p * F.x)  # centre of pressure on the centre line
+    modal = "modal-aero" in beyond
+    if modal:
+        # the centre of pressure on the deflected centre line, and its local
+        # direction (the slope convention of the gimbal: Fg)
+        defl_p = sum((M.phi_p * q for M, q in zip(ms, qs, strict=True)),
+                     sp.Integer(0))
+        slope_p = sum((M.lambda_p * q for M, q in zip(ms, qs, strict=True)),
+                      sp.Integer(0))
+        Pd = C.locatenew("Pd", l_p * F.x + defl_p * axis.z)
+        Fp = F.orientnew("Fp", "Axis", (-slope_p, F.y))
     if coordinates == "body":
         c = C.locatenew("c", -(m_n * l_n / m) * (Nz.x - Fg.x))  # the c.m.
     qd = [X.diff(t), Z.diff(t), th.diff(t), dl.diff(t)] + [q.diff(t) for q in qs]
     qdmap = sp.solve(kd, qd, dict=True)[0]
-    for pt in (c, C, G, ncm, gcm, P):
+    for pt in (c, C, G, ncm, gcm, P) + ((Pd,) if modal else ()):
         pt.set_vel(N, pt.pos_from(O).dt(N).subs(qdmap))
-    for fr in (A, F, Fg, Nz):
+    for fr in (A, F, Fg, Nz) + ((Fp,) if modal else ()):
         fr.set_ang_vel(N, fr.ang_vel_in(N).subs(qdmap))
     bodies = [
         me.RigidBody("F", C, F, m, (I * me.outer(F.y, F.y), C)),
@@ -236,14 +259,27 @@ def _build(n: int, coordinates: str, mode_axis: str, tagged: bool):
                                                + 2 * m * M.zeta * M.omega * u) * N.x))
     vc = c.vel(N)
     alpha_F = sp.atan(vc.dot(F.z) / vc.dot(F.x))  # centre line's angle of attack
+    if modal:
+        # the air's velocity relative to the local section: the c.m. velocity
+        # plus the elastic deflection rate at P (the rigid rotation's share is
+        # pitch damping, Cmq_qSl)
+        v_p = vc + (Pd.vel(N) - P.vel(N))
+        alpha_p = sp.atan(v_p.dot(Fp.z) / v_p.dot(Fp.x))
+        normal = (Pd, tag["aero"] * CNa * alpha_p * Fp.z)
+    else:
+        normal = (P, tag["aero"] * CNa * alpha_F * F.z)
     loads += [
         (G, tag["thrust"] * T * Nz.x),
         (C, -tag["gravity"] * m * gcb * N.x),
         (ncm, -tag["gravity"] * m_n * gcb * N.x),
         (gcm, tag["gravity"] * m_n * gcb * N.x),
-        (P, tag["aero"] * CNa * alpha_F * F.z),
+        normal,
         (P, tag["aero"] * CD * F.x),
     ]
+    if "pitch-damping" in beyond:
+        # the moment of the pitch rate of the rigid centre line, on the booster
+        loads.append((F, tag["aero"] * s["Cmq_qSl"]
+                      * F.ang_vel_in(N).dot(N.y) * N.y))
     servo = -tag["servo"] * (I_n * w_n**2 * dl + 2 * I_n * z_n * w_n * dd)
     drive = tag["actuator"] * I_n * w_n**2 * da
     loads += [(Nz, (servo + drive) * N.y), (Fg, -(servo + drive) * N.y)]
@@ -293,7 +329,8 @@ def _laplace(expr, mapping):
 
 
 @cache
-def multibody_equations(n: int, mode_axis: str = "elastic-axis") -> Multibody:
+def multibody_equations(n: int, mode_axis: str = "elastic-axis",
+                        beyond: tuple[str, ...] = ()) -> Multibody:
     """A-1's dynamic equations from the multibody model, linearized.
 
     Parameters
@@ -302,6 +339,9 @@ def multibody_equations(n: int, mode_axis: str = "elastic-axis") -> Multibody:
         Number of bending modes (0 or more).
     mode_axis : {"elastic-axis", "centre-line"}, default "elastic-axis"
         Where the modal deflection points (:data:`MODE_AXES`).
+    beyond : tuple of str, default ()
+        Terms beyond A-1 in the model (:data:`booster_sym.equations.BEYOND_A1`:
+        ``"modal-aero"``, ``"pitch-damping"``); none: A-1's physics.
 
     Returns
     -------
@@ -324,7 +364,9 @@ def multibody_equations(n: int, mode_axis: str = "elastic-axis") -> Multibody:
 
     equations: dict[str, dict[str, sp.Expr]] = {}
     # --- paper coordinates: A1-1 (u_z), A1-3 (omega), A1-8_i (s_i) -------------
-    km, _, frames, points, sy, tag = _build(n, "paper", mode_axis, tagged=True)
+    beyond = _check_beyond(beyond)
+    km, _, frames, points, sy, tag = _build(n, "paper", mode_axis, tagged=True,
+                                            beyond=beyond)
     rows, x, dx = _linear_rows(km, sy, V, a_x)
     X, Z, th, dl = sy["X"], sy["Z"], sy["theta"], sy["delta"]
     ux, uz, om, dd = sy["u_x"], sy["u_z"], sy["omega"], sy["d"]
@@ -383,7 +425,8 @@ def multibody_equations(n: int, mode_axis: str = "elastic-axis") -> Multibody:
     # deflection drawn along the x axis (which turns with delta) the gimbal
     # would move under a virtual delta, so the body model draws it along the
     # centre line (the two agree to first order in the kinematics)
-    kmb, _, _, _, syb, tagb = _build(n, "body", "centre-line", tagged=True)
+    kmb, _, _, _, syb, tagb = _build(n, "body", "centre-line", tagged=True,
+                                     beyond=beyond)
     rows_b, xb, dxb = _linear_rows(kmb, syb, V, a_x)
     Xb, Zb, thb, dlb = syb["X"], syb["Z"], syb["theta"], syb["delta"]
     uxb, uzb, omb, ddb = syb["u_x"], syb["u_z"], syb["omega"], syb["d"]
@@ -494,7 +537,8 @@ def _definitions(n: int, drag: str) -> dict[sp.Symbol, sp.Expr]:
     return out
 
 
-def engine_equations(n: int, drag: str = "physics") -> dict[str, dict[str, sp.Expr]]:
+def engine_equations(n: int, drag: str = "physics", beyond: tuple[str, ...] = ()
+                     ) -> dict[str, dict[str, sp.Expr]]:
     """The engine's A1-1, A1-3, A1-8_i, A1-9 residuals, by source.
 
     The intermediates ``v, w, u_g, psi_g`` are replaced by the engine's own
@@ -506,13 +550,15 @@ def engine_equations(n: int, drag: str = "physics") -> dict[str, dict[str, sp.Ex
         Number of bending modes.
     drag : {"physics", "printed"}, default "physics"
         The form of A1-1's drag term.
+    beyond : tuple of str, default ()
+        Terms beyond A-1 (:data:`booster_sym.equations.BEYOND_A1`).
 
     Returns
     -------
     dict of str to dict of str to sympy.Expr
         ``out[label][source]`` with the sources of :data:`SOURCES`.
     """
-    A1 = equation_summary_A1(n, drag)
+    A1 = equation_summary_A1(n, drag, beyond)
     defs = _definitions(n, drag)
     out: dict[str, dict[str, sp.Expr]] = {}
     labels = ["A1-1", "A1-3"] + [f"A1-8_{i}" for i in range(1, n + 1)] + ["A1-9"]
@@ -572,7 +618,8 @@ class Difference:
 
 
 def compare(n: int, drag: str = "physics", mode_axis: str = "elastic-axis",
-            by_source: bool = False) -> list[Difference]:
+            by_source: bool = False, beyond: tuple[str, ...] = ()
+            ) -> list[Difference]:
     """Every coefficient of A1-1, A1-3, A1-8_i, A1-9 that differs.
 
     The multibody model's ``a_x`` is replaced by the reference axial equation
@@ -590,14 +637,17 @@ def compare(n: int, drag: str = "physics", mode_axis: str = "elastic-axis",
         Compare each source's part separately (``label`` then reads
         ``"A1-9/thrust"``); the model's inertial ``a_x`` terms are attributed
         to thrust, drag and gravity through ``m a_x = T + C_D qS - m g cos(beta)``.
+    beyond : tuple of str, default ()
+        Terms beyond A-1 in both (:data:`booster_sym.equations.BEYOND_A1`).
 
     Returns
     -------
     list of Difference
         Empty when the two agree.
     """
-    mb = multibody_equations(n, mode_axis)
-    eng = engine_equations(n, drag)
+    beyond = _check_beyond(beyond)
+    mb = multibody_equations(n, mode_axis, beyond)
+    eng = engine_equations(n, drag, beyond)
     s = _paper_symbols()
     a_x = s["a_x"]
     ax_split = {"thrust": s["T"] / s["m"], "aero": s["CD_qS"] / s["m"],
@@ -633,7 +683,8 @@ def compare(n: int, drag: str = "physics", mode_axis: str = "elastic-axis",
 
 
 def multibody_transfer(n: int, values: dict[str, float], pv: complex,
-                       mode_axis: str = "elastic-axis") -> complex:
+                       mode_axis: str = "elastic-axis",
+                       beyond: tuple[str, ...] = ()) -> complex:
     """``delta_c''/delta`` of the multibody model at ``p = pv`` (a second route).
 
     The model's A1-1, its kinematic ``a_z`` (A1-2), A1-3 and A1-8_i are solved
@@ -651,19 +702,22 @@ def multibody_transfer(n: int, values: dict[str, float], pv: complex,
         The Laplace variable.
     mode_axis : {"elastic-axis", "centre-line"}, default "elastic-axis"
         The model's modal deflection axis.
+    beyond : tuple of str, default ()
+        Terms beyond A-1 in the model; their constants (``phi_p_i``,
+        ``lambda_p_i``, ``Cmq_qSl``) default to 0 where ``values`` lacks them.
 
     Returns
     -------
     complex
     """
-    fn = _transfer_function(n, mode_axis)
+    fn = _transfer_function(n, mode_axis, _check_beyond(beyond))
     names = fn.names
-    return complex(fn(pv, *(float(values[k]) for k in names)))
+    return complex(fn(pv, *(float(values.get(k, 0.0)) for k in names)))
 
 
 @cache
-def _transfer_function(n: int, mode_axis: str):
-    mb = multibody_equations(n, mode_axis)
+def _transfer_function(n: int, mode_axis: str, beyond: tuple[str, ...] = ()):
+    mb = multibody_equations(n, mode_axis, beyond)
     s = _paper_symbols()
     a_z, alpha, theta, delta = s["a_z"], s["alpha"], s["theta"], s["delta"]
     unknowns = [a_z, alpha, theta] + [M.q for M in modes(n)]
@@ -760,7 +814,10 @@ def _markdown(text: str, ns: Sequence[int]) -> str:
         "`A1-1-drag-sign`, kind `physics`; the engine follows the physics, the "
         "printed form stays available as `drag=\"printed\"`). A1-2's `a_x` is "
         "`dV/dt = (T + C_D qS)/m - g cos(beta)` (record `A1-2-a_x`); the modal "
-        "deflection is measured from the x axis (record `A1-8-mode-axis`). Each "
+        "deflection is measured from the x axis (record `A1-8-mode-axis`). Step "
+        "8 derives two terms beyond A-1 (the normal force acting through the "
+        "modes at the centre of pressure, pitch damping) and checks the "
+        "engine's optional extended A-1 against them. Each "
         "`[ok]` line is an assertion that held; each number of Step 7 is "
         "checked by a second route (the multibody model's own transfer "
         "function).\n\n```text\n" + text.strip("\n") + "\n```\n")
@@ -797,7 +854,8 @@ def _run(n: int) -> None:
         "      vehicle (mean axes);\n"
         "   I3 the aerodynamic forces act on the rigid centre line (no modal\n"
         "      deflection or slope at the centre of pressure: A-1's note), with the\n"
-        "      c.m. velocity (no pitch damping), quasi-steady;\n"
+        "      c.m. velocity (no pitch damping), quasi-steady (Step 8 relaxes\n"
+        "      the first two, as optional terms beyond A-1);\n"
         "   I4 the x axis and the c.m. are those of the whole vehicle: v, w are\n"
         "      the centre line's offset and turn from them (A1-4, A1-5 as\n"
         "      momentum balances).")
@@ -900,7 +958,38 @@ def _run(n: int) -> None:
         "1 - I_E/I) measure u_g from the x axis, the stated interpretation I2")
     heading("Step 7. What the two corrections change (shipped vehicles)")
     _numbers(n, check)
+    heading("Step 8. Beyond A-1: the normal force on the modes, pitch damping")
+    _beyond(n, check)
     print(f"\nsummary_A1: all {len(check)} checks passed for {n} bending mode(s)")
+
+
+def _beyond(n: int, check) -> None:
+    """The two terms beyond A-1 (interpretation I3 relaxed), derived and compared."""
+    from booster_sym.equations import BEYOND_A1
+
+    print(
+        "  Relaxing I3: the normal force acts at the deflected centre of pressure\n"
+        "  P' = P + sum phi_p_i q_i with the angle of attack of the local centre\n"
+        "  line there (turned by -sum lambda_p_i q_i, moving at sum phi_p_i q_i');\n"
+        "  and the moment Cmq_qSl times the centre line's angular velocity acts\n"
+        "  on the booster (pitch damping). What the model adds to A-1:")
+    plain = multibody_equations(n)
+    ext = multibody_equations(n, beyond=BEYOND_A1)
+    s = _paper_symbols()
+    for lab in plain.equations:
+        d = sp.expand(ext.total(lab) - plain.total(lab))
+        if d != 0:
+            print(f"    {lab}: {sp.sstr(sp.collect(d, _variables(n)))}")
+    for name in BEYOND_A1:
+        check(not compare(n, beyond=(name,)),
+              f"{name}: every coefficient of the model with the term equals the "
+              "engine's extended A-1 (equation_summary_A1(n, beyond=...))")
+    check(not compare(n, beyond=BEYOND_A1, by_source=True),
+          "both terms, source by source (they are aerodynamic: the first "
+          "assumption drops them)")
+    d3 = sp.expand(ext.total("A1-3") - plain.total("A1-3"))
+    check(sp.expand(d3.coeff(s["theta"]) + s["Cmq_qSl"] * p) == 0,
+          "A1-3 gains the moment Cmq_qSl p (theta + w): negative Cmq_qSl damps")
 
 
 def _numbers(n: int, check) -> None:

@@ -154,6 +154,12 @@ def hand_checks(data: dict) -> list[tuple[str, float | None, float, float]]:
                     0.0, 1e6)
     out += per_mode("lambda_ig", lambda md: q(("", md["lambda_ig"], 1), ("", l_g, 1)),
                     0.0, 1e6)
+    # the optional keys beyond A-1 (issue 13), checked after the mode keys
+    out += [("Cmq_qSl", with_w(1, ("", float(data.get("Cmq_qSl", 0.0)), 1),
+                               ("", T, -1), ("", l_g, -1)), 0.0, 1e6)]
+    out += per_mode("phi_p", lambda md: _lg(md.get("phi_p", 0.0)), 0.0, 1e8)
+    out += per_mode("lambda_p", lambda md: q(("", md.get("lambda_p", 0.0), 1),
+                                             ("", l_g, 1)), 0.0, 1e6)
     return out
 
 
