@@ -11,6 +11,12 @@ from hypothesis import strategies as st
 
 MODE_KEYS = ("omega", "zeta", "phi_g", "lambda_g", "lambda_rg", "lambda_ig")
 
+FULL_SYMBOLIC = pytest.mark.skipif(
+    not __import__("os").environ.get("BOOSTER_SYM_SLOW"),
+    reason="a multibody comparison beyond one mode (minutes): run with "
+           "BOOSTER_SYM_SLOW=1; python -m derivations.summary_A1 checks n = 1..3")
+"""Marks the multibody comparisons kept out of the default run (CI's 15 minutes)."""
+
 
 def random_values(rng: np.random.Generator, n: int, aero: bool = False) -> dict:
     """A plausible random vehicle as ``{symbol name: float}`` for ``n`` modes."""

@@ -13,6 +13,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import FULL_SYMBOLIC
 
 from booster_sym import symbols
 from booster_sym.equations import BEYOND_A1, check_beyond, equation_summary_A1
@@ -85,13 +86,16 @@ def test_extended_terms_typed_from_the_physics():
                                                   for o in t.origin) for t in new)
 
 
-@pytest.mark.parametrize("beyond", [("modal-aero",), ("pitch-damping",),
-                                    ("modal-aero", "pitch-damping")])
+@pytest.mark.parametrize("beyond", [
+    pytest.param(("modal-aero",), marks=FULL_SYMBOLIC),
+    pytest.param(("pitch-damping",), marks=FULL_SYMBOLIC),
+    ("modal-aero", "pitch-damping")])
 def test_multibody_model_agrees_with_the_extended_A1(beyond):
     assert summary_A1.compare(1, beyond=beyond) == []
     assert summary_A1.compare(1, beyond=beyond, by_source=True) == []
 
 
+@FULL_SYMBOLIC
 def test_multibody_model_agrees_for_two_modes():
     assert summary_A1.compare(2, beyond=BEYOND_A1) == []
     # the drag erratum is still the only printed difference

@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import reference_params
+from conftest import FULL_SYMBOLIC, reference_params
 from reference_a1 import a1_response
 
 from booster_sym import fullmodel, paper_check
@@ -193,7 +193,7 @@ def test_physics_erratum_recorded_and_kinds_checked(monkeypatch):
 # the multibody model
 
 
-@pytest.fixture(scope="module", params=[1, 2])
+@pytest.fixture(scope="module", params=[1, pytest.param(2, marks=FULL_SYMBOLIC)])
 def n(request):
     return request.param
 
@@ -250,6 +250,7 @@ def test_mode_axis_size_on_the_shipped_vehicles():
 
 
 @pytest.mark.slow
+@FULL_SYMBOLIC
 def test_the_script_runs_and_checks(capsys, tmp_path):
     out = tmp_path / "a1.md"
     assert summary_A1.main(["--modes", "1", "--out", str(out)]) == 0
