@@ -13,7 +13,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-__all__ = ["Checks", "heading", "parse_modes", "random_values"]
+__all__ = ["Checks", "heading", "parse_modes", "random_values", "survey_main"]
 
 
 class Checks:
@@ -93,3 +93,36 @@ def random_values():
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod.random_values
+
+
+def survey_main(argv, description: str, report, vehicles: int, out: Path) -> int:
+    """``--vehicles N --seed S --out FILE``: write ``report(N, S)`` and print it.
+
+    The command line of the measuring derivations (``observations``,
+    ``claims``).
+
+    Parameters
+    ----------
+    argv : list of str or None
+    description : str
+    report : callable
+        ``report(vehicles, seed) -> str`` (markdown).
+    vehicles : int
+        Default ``--vehicles``.
+    out : Path
+        Default ``--out``.
+
+    Returns
+    -------
+    int
+        0.
+    """
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("--vehicles", type=int, default=vehicles)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--out", default=str(out))
+    args = ap.parse_args(argv)
+    text = report(args.vehicles, args.seed)
+    Path(args.out).write_text(text)
+    print(text)
+    return 0

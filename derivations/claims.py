@@ -52,7 +52,6 @@ It writes ``derivations/claims.md``.
 
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 import warnings
@@ -340,7 +339,7 @@ def report(vehicles: int, seed: int) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m derivations.claims [--vehicles N] [--seed S]``.
+    """``python -m derivations.claims [--vehicles N] [--seed S] [--out FILE]``.
 
     Parameters
     ----------
@@ -350,15 +349,10 @@ def main(argv: list[str] | None = None) -> int:
     -------
     int
     """
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--vehicles", type=int, default=400)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--out", default=str(HERE / "claims.md"))
-    args = ap.parse_args(argv)
-    text = report(args.vehicles, args.seed)
-    Path(args.out).write_text(text)
-    print(text)
-    return 0
+    from derivations._steps import survey_main
+
+    return survey_main(argv, __doc__.splitlines()[0], report, 400,
+                       HERE / "claims.md")
 
 
 if __name__ == "__main__":

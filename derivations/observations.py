@@ -57,7 +57,6 @@ It writes ``derivations/observations.md`` with the fractions.
 
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 import warnings
@@ -342,7 +341,7 @@ def report(vehicles: int, seed: int) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m derivations.observations [--vehicles N] [--seed S]``.
+    """``python -m derivations.observations [--vehicles N] [--seed S] [--out FILE]``.
 
     Parameters
     ----------
@@ -352,15 +351,10 @@ def main(argv: list[str] | None = None) -> int:
     -------
     int
     """
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--vehicles", type=int, default=600)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--out", default=str(HERE / "observations.md"))
-    args = ap.parse_args(argv)
-    text = report(args.vehicles, args.seed)
-    Path(args.out).write_text(text)
-    print(text)
-    return 0
+    from derivations._steps import survey_main
+
+    return survey_main(argv, __doc__.splitlines()[0], report, 600,
+                       HERE / "observations.md")
 
 
 if __name__ == "__main__":
