@@ -110,7 +110,7 @@ def main(argv=None) -> int:
     ap.add_argument("--slow", action="store_true",
                     help="large.md: also the successive locus at 200 modes (minutes)")
     args = ap.parse_args(argv)
-    from booster_sym._io import atomic_write_text
+    from booster_sym._base.io import atomic_write_text
 
     RESULTS.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()

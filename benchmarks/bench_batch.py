@@ -1,4 +1,4 @@
-"""Benchmark: batched zeros (:func:`booster_sym.batch.batched_zeros`) against one
+"""Benchmark: batched zeros (:func:`~.numeric.batch.batched_zeros`) against one
 stacked ``numpy.linalg.eigvals`` over the companion matrices of the same
 vehicles.
 
@@ -9,7 +9,7 @@ the rows as dicts; :func:`target_rows` gives the goals of the batch zero
 finder in the layout of ``python -m benchmarks`` (``targets.md``), with the
 accuracy against ``roots.zeros`` and the 60-digit reference.
 
-The vehicles are random plausible ones (``tests/conftest.py::random_values``);
+The vehicles are random plausible ones (``tests/helpers.py::random_values``);
 building their structured arrays (``roots._numerator_terms`` per vehicle, in
 Python) is timed separately and is not part of either route; to keep that
 part short, ``distinct`` vehicles are drawn and tiled up to the batch size.
@@ -33,9 +33,9 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests"))
 
-from conftest import random_values  # noqa: E402
+from helpers import random_values  # noqa: E402
 
-from booster_sym.batch import batched_zeros, structured_arrays  # noqa: E402
+from booster_sym.numeric.batch import batched_zeros, structured_arrays  # noqa: E402
 
 __all__ = ["run", "target_rows", "accuracy", "companion_matrices", "table", "main"]
 
@@ -176,7 +176,7 @@ def api_rate(n: int = 3, N: int = 100_000, repeats: int = 3, seed: int = 7,
         ``seconds``, ``per_second``, ``peak_mib`` (tracemalloc peak of one
         call) and ``maxrss_mib`` (the process's peak resident size after it).
     """
-    from booster_sym.model import BoosterModel
+    from booster_sym.numeric.model import BoosterModel
 
     rng = np.random.default_rng(seed)
     vs = [random_values(rng, n) for _ in range(min(distinct, N))]
@@ -217,7 +217,7 @@ def accuracy(per_n: int = 300, n20: int = 5, seed: int = 11) -> dict:
     """
     from reference_zeros import reference_zeros
 
-    from booster_sym.roots import zeros
+    from booster_sym.numeric.roots import zeros
 
     rng = np.random.default_rng(seed)
     eps = np.finfo(float).eps

@@ -32,7 +32,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests"))
 
-from conftest import random_values  # noqa: E402
+from helpers import random_values  # noqa: E402
 
 MODE_KEYS = ("omega", "zeta", "phi_g", "lambda_g", "lambda_rg", "lambda_ig")
 BOOSTER = ("T", "m", "I", "l_g", "m_n", "l_n", "I_n", "omega_n", "zeta_n", "SR_rd")
@@ -41,7 +41,7 @@ BOOSTER = ("T", "m", "I", "l_g", "m_n", "l_n", "I_n", "omega_n", "zeta_n", "SR_r
 def vehicle_file(values: dict, n: int, path: Path) -> Path:
     """Write a random vehicle's values as a vehicle TOML file."""
     lines = [f'name = "random {n}-mode vehicle"',
-             'source = "tests/conftest.py random_values"']
+             'source = "tests/helpers.py random_values"']
     lines += [f"{k} = {values[k]!r}" for k in BOOSTER]
     for i in range(1, n + 1):
         lines.append("[[modes]]")
@@ -71,8 +71,8 @@ def median_run(cmd, env, repeat) -> tuple[float, float]:
 
 LOCUS_CHILD = r"""
 import sys, time
-from booster_sym.model import BoosterModel
-from booster_sym.vehicle import load_vehicle
+from booster_sym.numeric.model import BoosterModel
+from booster_sym.inputs.vehicle import load_vehicle
 m = BoosterModel(load_vehicle(sys.argv[1]))
 m.zeros()
 t = time.perf_counter()
@@ -138,7 +138,7 @@ def zeros_error(values: dict) -> float:
     from bench_zeros import worst
     from reference_zeros import reference_zeros
 
-    from booster_sym.model import BoosterModel
+    from booster_sym.numeric.model import BoosterModel
 
     ref = [complex(z) for z in reference_zeros(values, dps=60)]
     return worst(BoosterModel.from_values(values).zeros(), ref)

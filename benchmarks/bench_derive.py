@@ -21,21 +21,21 @@ import subprocess
 import sys
 from pathlib import Path
 
-from booster_sym._io import atomic_write_text
+from booster_sym._base.io import atomic_write_text
 
 CHILD = r"""
 import json, sys, time, tracemalloc
 n = int(sys.argv[1])
 tracemalloc.start()
 t0 = time.perf_counter()
-from booster_sym.derivation import Derivation, fig2_source, full_source
+from booster_sym.symbolic.derivation import Derivation, fig2_source, full_source
 t1 = time.perf_counter()
 d = Derivation(n)
 d.A2
 t2 = time.perf_counter()
 d.relating; d.relating_form("approx")
 t3 = time.perf_counter()
-from booster_sym import relating
+from booster_sym.symbolic import relating
 relating._relating.cache_clear()
 t3b = time.perf_counter()
 fig2_source("exact"); fig2_source("approx")

@@ -1,8 +1,8 @@
 """Benchmark: the main stages at 50, 100 and 200 bending modes, through the API.
 
-The command line and vehicle files stop at ``booster_sym.levels.MAX_MODES``
+The command line and vehicle files stop at ``booster_sym._base.levels.MAX_MODES``
 (60 modes); the Python API does not. For each ``n`` one random plausible
-vehicle (``tests/conftest.py::random_values``, seed ``n``) goes through the
+vehicle (``tests/helpers.py::random_values``, seed ``n``) goes through the
 stages of an analysis, each timed on a fresh :class:`BoosterModel` (wall
 seconds, best of ``--repeat`` for the fast stages, one run of the locus):
 
@@ -55,12 +55,12 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "tests"))
 
-from conftest import random_values  # noqa: E402
+from helpers import random_values  # noqa: E402
 
-from booster_sym import roots  # noqa: E402
-from booster_sym._io import atomic_write_text  # noqa: E402
-from booster_sym.batch import batched_zeros, structured_arrays  # noqa: E402
-from booster_sym.model import BoosterModel  # noqa: E402
+from booster_sym._base.io import atomic_write_text  # noqa: E402
+from booster_sym.numeric import roots  # noqa: E402
+from booster_sym.numeric.batch import batched_zeros, structured_arrays  # noqa: E402
+from booster_sym.numeric.model import BoosterModel  # noqa: E402
 
 __all__ = ["run", "table", "main", "dense_route"]
 
@@ -259,7 +259,7 @@ def main(argv=None) -> int:
         "Written by `python -m benchmarks` (`--slow` for the locus at 200 "
         "modes); the Python API, which has no mode limit (the command line "
         "and vehicle files stop at 60). One random plausible vehicle per n "
-        "(tests/conftest.py random_values, seed n); wall seconds, best of "
+        "(tests/helpers.py random_values, seed n); wall seconds, best of "
         f"{args.repeat} (the locus: one run), each beside its baseline "
         "measured in the same run. See benchmarks/bench_large.py.", "",
         *machine(),

@@ -6,7 +6,7 @@ built-in example vehicle (n = 3) in the loop of the shipped ``example``
 controller, four dispersed mode parameters (two correlated), the default
 requirements. Measured, each beside its baseline in the same run:
 
-* samples/s of :func:`booster_sym.montecarlo.run` in this process, against
+* samples/s of :func:`booster_sym.studies.montecarlo.run` in this process, against
   the per-sample route (``Loop`` + ``analyze_loop`` per sample, on a few
   hundred samples);
 * samples/s on a local Dask cluster of 2 worker processes (started and
@@ -54,14 +54,14 @@ def run(samples: int = 1_000_000, quick: bool = False) -> list[dict]:
     list of dict
         ``target, goal, measured, baseline, baseline_what, met``.
     """
-    from booster_sym.controller import find_controller
-    from booster_sym.dispersion import CHUNK, dispersion_from_dict
-    from booster_sym.loop import Loop
-    from booster_sym.model import BoosterModel
-    from booster_sym.montecarlo import MonteCarlo, montecarlo_json, run_chunk
-    from booster_sym.montecarlo import run as run_mc
-    from booster_sym.vehicle import builtin_vehicle
-    from booster_sym.verdicts import analyze_loop
+    from booster_sym.feedback.loop import Loop
+    from booster_sym.feedback.verdicts import analyze_loop
+    from booster_sym.inputs.controller import find_controller
+    from booster_sym.inputs.dispersion import CHUNK, dispersion_from_dict
+    from booster_sym.inputs.vehicle import builtin_vehicle
+    from booster_sym.numeric.model import BoosterModel
+    from booster_sym.studies.montecarlo import MonteCarlo, montecarlo_json, run_chunk
+    from booster_sym.studies.montecarlo import run as run_mc
 
     if quick:
         samples = 20_000

@@ -4,13 +4,13 @@ Run ``python benchmarks/bench_sweep.py [--step 0.1] [--repeats 3]``; prints a
 Markdown table to stdout. Greensite's shipped profile (0-150 s) is swept at
 ``step`` (1501 times at 0.1 s):
 
-* open loop: :func:`booster_sym.sweep.sweep` without a controller (one
+* open loop: :func:`booster_sym.studies.sweep.sweep` without a controller (one
   ``BoosterModel.from_arrays``: Fig. 2, poles, zeros, cases) against
   ``BoosterModel.from_values(...)`` per time with ``fig2()``, ``poles()``,
   ``zeros()`` and ``cases()``;
 * the closed-loop sweep with Greensite's autopilot (batched verdicts) against
-  ``Loop`` + :func:`~booster_sym.verdicts.analyze_loop` per time;
-* closed-loop roots: :func:`booster_sym.sweep.closed_loop_eigenvalues` on the
+  ``Loop`` + :func:`~booster_sym.feedback.verdicts.analyze_loop` per time;
+* closed-loop roots: :func:`booster_sym.studies.sweep.closed_loop_eigenvalues` on the
   stacked closed-loop matrices against ``matrix_polynomial_roots`` per time
   (:meth:`Loop.closed_loop_poles`' route) on the same matrices (building the
   matrices, per time in both, is not timed).
@@ -59,11 +59,11 @@ def run(step: float = 0.1, repeats: int = 3, quick: bool = False) -> list[dict]:
     list of dict
         ``target, goal, measured, baseline, baseline_what, met``.
     """
-    from booster_sym.loop import Loop
-    from booster_sym.model import BoosterModel
-    from booster_sym.profile import find_profile
-    from booster_sym.roots import matrix_polynomial_roots
-    from booster_sym.sweep import (
+    from booster_sym.feedback.loop import Loop
+    from booster_sym.inputs.profile import find_profile
+    from booster_sym.numeric.model import BoosterModel
+    from booster_sym.numeric.roots import matrix_polynomial_roots
+    from booster_sym.studies.sweep import (
         closed_loop_eigenvalues,
         controller_at,
         greensite_schedule,
@@ -101,7 +101,7 @@ def run(step: float = 0.1, repeats: int = 3, quick: bool = False) -> list[dict]:
     te = _best(lambda: closed_loop_eigenvalues(M, w), repeats)
     tr = _best(lambda: [matrix_polynomial_roots(M[k], w[k]) for k in range(K)],
                max(1, repeats - 1))
-    from booster_sym.verdicts import analyze_loop
+    from booster_sym.feedback.verdicts import analyze_loop
 
     tv = _best(lambda: sweep(profile, greensite_schedule, times=times,
                              events=False), 1)

@@ -26,14 +26,14 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests"))
 
-from conftest import random_values  # noqa: E402
+from helpers import random_values  # noqa: E402
 from reference_zeros import numerator_coefficients, reference_zeros  # noqa: E402
 
-from booster_sym._io import atomic_write_text  # noqa: E402
-from booster_sym.batch import batched_zeros, structured_arrays  # noqa: E402
-from booster_sym.locus import successive_locus  # noqa: E402
-from booster_sym.numeric import numeric_model  # noqa: E402
-from booster_sym.roots import zeros, zeros_companion, zeros_mpmath  # noqa: E402
+from booster_sym._base.io import atomic_write_text  # noqa: E402
+from booster_sym.numeric.batch import batched_zeros, structured_arrays  # noqa: E402
+from booster_sym.numeric.fig2 import numeric_model  # noqa: E402
+from booster_sym.numeric.locus import successive_locus  # noqa: E402
+from booster_sym.numeric.roots import zeros, zeros_companion, zeros_mpmath  # noqa: E402
 
 
 def worst(ours, ref) -> float:

@@ -2,10 +2,13 @@
 
 A symbolic-to-numeric engine after L. G. Hofmann and A. Kezer, *Simplified
 Analysis of Flexible Booster Flight Control Systems* (MIT Instrumentation
-Laboratory, 1962). The stages, each a module, feed one another one way::
+Laboratory, 1962). The stages, each a subpackage, feed one another one way;
+each imports only those before it::
 
-    symbols -> equations (A-1) -> assumptions -> eliminate (A-2)
-            -> relating (Fig. 2) -> numeric -> report / cli
+    _base -> symbolic (A-1 -> A-2 -> Fig. 2 -> Summary 1) -> paper (the check)
+          -> inputs (vehicle, controller, ... files) -> numeric (BoosterModel)
+          -> feedback (Loop, verdicts) -> studies (sweeps, Monte Carlo)
+          -> output (report, LaTeX, plots) / export -> cli
 
 Quick start
 -----------
@@ -21,11 +24,11 @@ __all__ = ["__version__", "equation_summary_A1", "equation_summary_A2",
            "relating_functions", "Derivation", "BoosterModel"]
 
 _LAZY = {
-    "equation_summary_A1": "booster_sym.equations",
-    "equation_summary_A2": "booster_sym.eliminate",
-    "relating_functions": "booster_sym.relating",
-    "Derivation": "booster_sym.derivation",
-    "BoosterModel": "booster_sym.model",
+    "equation_summary_A1": "booster_sym.symbolic.equations",
+    "equation_summary_A2": "booster_sym.symbolic.eliminate",
+    "relating_functions": "booster_sym.symbolic.relating",
+    "Derivation": "booster_sym.symbolic.derivation",
+    "BoosterModel": "booster_sym.numeric.model",
 }
 
 

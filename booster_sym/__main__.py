@@ -2,6 +2,6 @@
 
 import sys
 
-from booster_sym.cli import main
+from booster_sym.cli.app import main
 
 sys.exit(main())

@@ -81,15 +81,15 @@ def parse_modes(prog: str, description: str, why: str,
 
 
 def random_values():
-    """``random_values`` of ``tests/conftest.py``: the tests' random plausible vehicles.
+    """``random_values`` of ``tests/helpers.py``: the tests' random plausible vehicles.
 
     Returns
     -------
     callable
         ``random_values(rng, n, aero=False) -> dict``.
     """
-    path = Path(__file__).resolve().parents[1] / "tests" / "conftest.py"
-    spec = importlib.util.spec_from_file_location("_conftest", path)
+    path = Path(__file__).resolve().parents[1] / "tests" / "helpers.py"
+    spec = importlib.util.spec_from_file_location("_test_helpers", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod.random_values

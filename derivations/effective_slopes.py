@@ -3,9 +3,9 @@
 Hofmann & Kezer (1962), footnote to Equation Summary 1: the compensation
 units' dynamics "may be accurately represented by simpler means ... effective
 values of the local bending mode slopes 'sensed' by the rate and integrating
-gyros". :mod:`booster_sym.shortcut` builds that shortcut (derivation in its
+gyros". :mod:`booster_sym.feedback.shortcut` builds that shortcut (derivation in its
 docstring and in ``derivations/effective_slopes.md``); this script measures it
-against the exact Eq. B-1 (:class:`booster_sym.loop.Loop`) over
+against the exact Eq. B-1 (:class:`booster_sym.feedback.loop.Loop`) over
 
 * compensation families: a rate-path lead or lag ``c1``, an attitude-path
   second-order low pass (two dampings) or notch ``c3``, a lead and a low pass
@@ -13,7 +13,7 @@ against the exact Eq. B-1 (:class:`booster_sym.loop.Loop`) over
 * corner frequencies from ``0.1 w_1`` to ``10 w_n`` (``w_i`` the mode
   resonances ``omega_i sqrt(a_bar_i)``);
 * the built-in example vehicle and random vehicles of
-  ``tests/conftest.py::random_values`` (seeds below);
+  ``tests/helpers.py::random_values`` (seeds below);
 
 and prints the tables of the write-up (markdown) and draws
 ``derivations/effective_slopes.png``.
@@ -43,14 +43,14 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 from booster_sym import BoosterModel  # noqa: E402
-from booster_sym.controller import Controller, Rational  # noqa: E402
-from booster_sym.loop import Loop  # noqa: E402
-from booster_sym.shortcut import (  # noqa: E402
+from booster_sym.feedback.loop import Loop  # noqa: E402
+from booster_sym.feedback.shortcut import (  # noqa: E402
     ShortcutError,
     match_points,
     shortcut_error,
 )
-from booster_sym.vehicle import builtin_vehicle  # noqa: E402
+from booster_sym.inputs.controller import Controller, Rational  # noqa: E402
+from booster_sym.inputs.vehicle import builtin_vehicle  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 UNIT = Rational()
@@ -108,7 +108,7 @@ FAMILIES: dict[str, Callable[[float], tuple[Rational, Rational]]] = {
 
 
 def _random_values():
-    """``random_values`` of ``tests/conftest.py`` (the tests' random vehicles)."""
+    """``random_values`` of ``tests/helpers.py`` (the tests' random vehicles)."""
     from derivations._steps import random_values
 
     return random_values()

@@ -24,8 +24,10 @@
 # omega_z1` rises through 1, (a) -> (c) when `lambda_rg1/phi_g1` turns positive.
 #
 # This script builds the six loops from the built-in example's first mode
-# (`booster_sym.fig6`), traces the loci (`booster_sym.verdicts.gain_locus`),
-# decides "correctly compensated" by `booster_sym.fig6.compensation_verdict`,
+# (`booster_sym.feedback.compensation`), traces the loci
+# (`booster_sym.feedback.verdicts.gain_locus`),
+# decides "correctly compensated" by
+# `booster_sym.feedback.compensation.compensation_verdict`,
 # checks the paper's statements, finds where an actuator lag swaps a verdict,
 # and writes `derivations/fig6.png` and `derivations/fig6.md`.
 #
@@ -51,10 +53,8 @@ import numpy as np
 if __package__ in (None, ""):  # run as a file: the repository root on the path
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from booster_sym.c2design import check_design, design_c2  # noqa: E402
-from booster_sym.cases import mode_case  # noqa: E402
-from booster_sym.controller import Actuator, Controller  # noqa: E402
-from booster_sym.fig6 import (  # noqa: E402
+from booster_sym.feedback.c2design import check_design, design_c2  # noqa: E402
+from booster_sym.feedback.compensation import (  # noqa: E402
     HIGH_RATIO,
     LOW_PASS_ZETA,
     PAPER_CORRECT,
@@ -69,14 +69,16 @@ from booster_sym.fig6 import (  # noqa: E402
     fig6_c2,
     fig6_vehicle,
     one_mode_vehicle,
-    plot_fig6,
     reproduce_fig6,
     rigid_stability_limit,
 )
-from booster_sym.loop import Loop  # noqa: E402
-from booster_sym.model import BoosterModel  # noqa: E402
-from booster_sym.vehicle import builtin_vehicle  # noqa: E402
-from booster_sym.verdicts import mode_poles  # noqa: E402
+from booster_sym.feedback.loop import Loop  # noqa: E402
+from booster_sym.feedback.verdicts import mode_poles  # noqa: E402
+from booster_sym.inputs.controller import Actuator, Controller  # noqa: E402
+from booster_sym.inputs.vehicle import builtin_vehicle  # noqa: E402
+from booster_sym.numeric.cases import mode_case  # noqa: E402
+from booster_sym.numeric.model import BoosterModel  # noqa: E402
+from booster_sym.output.plots import plot_fig6  # noqa: E402
 
 OUT_DIR = Path(__file__).resolve().parent
 """Where fig6.png and fig6.md go by default."""
@@ -260,7 +262,8 @@ def main(argv: list[str] | None = None) -> int:
     paper_met, paper_reasons, paper_a, paper_change = check_design(
         results["c"][0], c2)
     dpm = design.rigid_phase_margin_change_deg
-    check("booster_sym.c2design finds a c2 for (c) meeting 30 deg / 6 dB with the "
+    check("booster_sym.feedback.c2design finds a c2 for (c) meeting 30 deg / 6 dB "
+          "with the "
           f"rigid-body phase margin changed by {dpm:+.2f} deg (limit 5)", design.met)
     check(f"... while the low pass of (d) changes it by {paper_change:+.2f} deg",
           not paper_met and paper_change < -5)
@@ -282,7 +285,8 @@ def main(argv: list[str] | None = None) -> int:
         "## Set-up",
         "",
         f"* Vehicles: the built-in example's first mode alone "
-        f"(`booster_sym.fig6.fig6_vehicle`), both gyros at one station "
+        f"(`booster_sym.feedback.compensation.fig6_vehicle`), both gyros at one "
+        f"station "
         f"(`lambda_G = lambda_rg = lambda_ig = +-{abs(base.modes[0].lambda_rg)} 1/m`, "
         f"sign relative to `phi_g = {base.modes[0].phi_g}`), the gimbal slope "
         "`lambda_g` and everything else unchanged; the resonance ratio "
@@ -333,7 +337,8 @@ def main(argv: list[str] | None = None) -> int:
         "",
         "## \"Correctly compensated\", made precise",
         "",
-        "`booster_sym.fig6.compensation_verdict`: with `beta(S_oc)` the branch "
+        "`booster_sym.feedback.compensation.compensation_verdict`: with `beta(S_oc)` "
+        "the branch "
         "of the locus leaving the open-loop bending pole `p_b`,",
         "",
         "1. the *useful range* `(S_u, 0)` -- from 0 down to the first gain at "
@@ -360,7 +365,7 @@ def main(argv: list[str] | None = None) -> int:
         "",
         "All six agree with the paper. The departure is the first-order "
         "direction; `c2 phase needed` is the phase that sends the pole straight "
-        "left (`booster_sym.verdicts.departure`): any c2 within 90 deg of it "
+        "left (`booster_sym.feedback.verdicts.departure`): any c2 within 90 deg of it "
         "moves the pole left. In (d) the low pass supplies it exactly (departure "
         f"{results['d'][1].departure_deg:.1f} deg); in (b) it supplies it 180 deg "
         "wrong (the case-1 mode needs none: its sensed slope has the other sign). "
@@ -432,7 +437,7 @@ def main(argv: list[str] | None = None) -> int:
     md += [
         "## The same design with the c2 helper",
         "",
-        "`booster_sym.c2design.design_c2` on (c) (30 deg phase margin or 6 dB "
+        "`booster_sym.feedback.c2design.design_c2` on (c) (30 deg phase margin or 6 dB "
         "attenuation per mode, rigid-body phase margin changed by at most 5 deg, "
         "every verdict recomputed): "
         f"`{design.family}` with " + "; ".join(

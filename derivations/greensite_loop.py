@@ -70,17 +70,17 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from booster_sym import BoosterModel
-from booster_sym.closedloop import Compensator, closed_loop_poles
-from booster_sym.controller import Actuator, Controller, Rational
-from booster_sym.greensite import (
+from booster_sym.feedback.closedloop import Compensator, closed_loop_poles
+from booster_sym.feedback.loop import Loop as BoosterLoop
+from booster_sym.inputs.controller import Actuator, Controller, Rational
+from booster_sym.inputs.greensite import (
     SHIPPED_TIMES,
     GreensiteAssumptions,
     greensite_vehicle,
     load_autopilot,
     load_profile,
 )
-from booster_sym.loop import Loop as BoosterLoop
-from booster_sym.vehicle import Vehicle, load_vehicle, vehicle_from_dict
+from booster_sym.inputs.vehicle import Vehicle, load_vehicle, vehicle_from_dict
 
 try:  # run as a module (python -m derivations.greensite_loop) or as a file
     from derivations._steps import Checks, heading
@@ -202,7 +202,7 @@ class _Tables:
         if key not in self.lpv:
             return None
         values = np.array(self.lpv[key], dtype=float)
-        if key == "V":  # V(0) = 0 is suspect: V(1), as booster_sym.greensite
+        if key == "V":  # V(0) = 0 is suspect: V(1), as booster_sym.inputs.greensite
             values[0] = values[1]
         return float(np.interp(t, self.lpv["time"], values))
 
@@ -469,7 +469,7 @@ def independent_roots(t: float, loop: Loop = Loop(),
 # has `S_oc < 0`), `SR_rd = K_theta_dot/K_theta`, `(PF)_c2` the bending
 # filter and `(PF)_n` the bare second-order actuator: exactly
 # `closedloop.closed_loop_poles`. With the 20 ms delay and the source's
-# notches: `booster_sym.loop.Loop` with a `Controller` (`booster_roots`), which
+# notches: `booster_sym.feedback.loop.Loop` with a `Controller` (`booster_roots`), which
 # with the filter alone and the bare actuator is `closed_loop_poles` itself
 # (checked).
 
@@ -511,7 +511,8 @@ def booster_roots(t: float, loop: Loop = Loop(),
                   ) -> np.ndarray:
     """Closed-loop roots of booster-sym's model of the same loop.
 
-    :class:`booster_sym.loop.Loop` with a :class:`booster_sym.controller.
+    :class:`booster_sym.feedback.loop.Loop` with a
+    :class:`booster_sym.inputs.controller.
     Controller`: ``S_oc = -K_theta``, ``(PF)_c2`` the filter, the delay as a
     2nd-order Pade, ``(PF)_n`` the bare 70 rad/s, 0.7 actuator
     (``actuator="second_order"``, as the independent model) or the model

@@ -16,7 +16,7 @@
 #
 # Equation Summary A-1 neglects (among others) the distributed aerodynamic force
 # on the bending modes and aerodynamic pitch damping. Both exist in the engine
-# as optional terms beyond A-1 (`booster_sym.equations.BEYOND_A1`, derived in
+# as optional terms beyond A-1 (`booster_sym.symbolic.equations.BEYOND_A1`, derived in
 # the multibody model of `derivations/summary_A1.py`; vehicle keys `phi_p`,
 # `lambda_p` per mode and `Cmq_qSl`, default 0). This script estimates their
 # constants for the shipped vehicles and along Greensite's flight and measures
@@ -52,9 +52,9 @@ import numpy as np
 if not __package__:
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from booster_sym.fullmodel import full_zeros_poles  # noqa: E402
-from booster_sym.modeshape import beam_shapes  # noqa: E402
-from booster_sym.vehicle import builtin_vehicle  # noqa: E402
+from booster_sym.inputs.modeshape import beam_shapes  # noqa: E402
+from booster_sym.inputs.vehicle import builtin_vehicle  # noqa: E402
+from booster_sym.numeric.fullmodel import full_zeros_poles  # noqa: E402
 from derivations.summary_A1 import multibody_transfer  # noqa: E402
 
 __all__ = ["CASES", "VEHICLES", "GREENSITE_LENGTH", "estimates", "Change",
@@ -72,7 +72,7 @@ VEHICLES: tuple[str, ...] = ("example", "greensite_t000", "greensite_t040",
 """The shipped vehicles measured."""
 
 GREENSITE_LENGTH = 23.0
-"""Greensite's vehicle length (m) as ``booster_sym.greensite`` assumes it: the
+"""Greensite's vehicle length (m) as ``booster_sym.inputs.greensite`` assumes it: the
 uniform free-free beam whose end slope gives ``lambda_g``."""
 
 _BAND = (0.8, 1.25)  # the band around a mode, in units of omega_i
@@ -90,7 +90,7 @@ def estimates(values: Mapping[str, float], n: int, shapes: str = "beam"
       example with free-free beam shapes of 40 m, scaled to its ``phi_g``);
       ``shapes="beam"`` takes the first free-free mode of a uniform beam of
       :data:`GREENSITE_LENGTH` with the gimbal at its aft end (the beam
-      ``booster_sym.greensite`` takes ``lambda_g`` from), scaled so that its
+      ``booster_sym.inputs.greensite`` takes ``lambda_g`` from), scaled so that its
       gimbal deflection is the vehicle's ``phi_g_i``.
     * ``Cmq_qSl = CNa_qS l_p^2 / V``: the lumped slender-body estimate, the
       normal force at the centre of pressure with the angle of attack
@@ -179,8 +179,8 @@ def _nearest(xs: np.ndarray, target: complex) -> complex:
 
 
 def _response(values: Mapping[str, float], w: np.ndarray) -> np.ndarray:
-    from booster_sym.fullmodel import full_model
-    from booster_sym.roots import count_modes
+    from booster_sym.numeric.fullmodel import full_model
+    from booster_sym.numeric.roots import count_modes
 
     fm = full_model(count_modes(values))
     return np.array([fm.transfer(values, 1j * x) for x in w])
@@ -270,7 +270,7 @@ def flight(step: float = 5.0) -> list[tuple[float, dict[str, Change]]]:
     list of (float, dict of str to Change)
         Per time the change of mode 1 in each case of :data:`CASES`.
     """
-    from booster_sym.profile import find_profile
+    from booster_sym.inputs.profile import find_profile
 
     prof = find_profile("greensite")
     rows = []
@@ -309,7 +309,7 @@ def markdown(step: float = 5.0) -> str:
         "the geometric stiffness of the axial load. The first two exist as "
         "optional terms beyond A-1, derived in the multibody model of "
         "`derivations/summary_A1.py` (symbolic agreement with the engine: "
-        "`tests/test_neglected_terms.py`) and used by the full level where a "
+        "`tests/scripts/test_neglected_terms.py`) and used by the full level where a "
         "vehicle has their keys: `phi_p`, `lambda_p` per mode (the normal force "
         "at the deflected centre of pressure, with the local angle of attack "
         "`alpha + w - sum lambda_p q + sum phi_p p q / V`; generalized force "
@@ -317,7 +317,7 @@ def markdown(step: float = 5.0) -> str:
         "`Cmq_qSl p (theta + w)`). Estimates: `phi_p`, `lambda_p` from beam "
         "mode shapes at `l_p` (the example: the tabulated shapes of "
         "`example_shapes`; Greensite: the first mode of the uniform free-free "
-        f"beam of {GREENSITE_LENGTH:g} m that `booster_sym.greensite` takes "
+        f"beam of {GREENSITE_LENGTH:g} m that `booster_sym.inputs.greensite` takes "
         "`lambda_g` from, scaled to `phi_g`); `Cmq_qSl = C_N_alpha qS l_p^2/V` "
         "(the lumped normal force with the pitch rate's angle of attack at "
         "`l_p`). Measured on the full model (delta_c''/delta), relative to A-1: "
@@ -447,7 +447,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     import argparse
 
-    from booster_sym.flight import include_neglected
+    from booster_sym.studies.flight import include_neglected
 
     ap = argparse.ArgumentParser(prog="python -m derivations.neglected_terms")
     ap.add_argument("--step", type=float, default=5.0)

@@ -22,7 +22,8 @@
 # > analysis.
 #
 # This script follows Equation Summary 1 one step per cell with the engine
-# (`booster_sym.summary1` symbolically, `booster_sym.locus` numerically):
+# (`booster_sym.symbolic.successive` symbolically, `booster_sym.numeric.locus`
+# numerically):
 # Eq. 1-1 as the sum of the paths of Fig. 3, the common denominator and
 # `A_1 + K_1 B_1` (Eqs. 1-2 ... 1-4), the general step `A_j + K_j B_j`
 # (Eqs. 1-5 ... 1-8), the comparison with the print and its errata, the
@@ -64,12 +65,13 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from booster_sym.locus import Branch, LocusStep, successive_locus
-from booster_sym.paper_check import check_against_paper, same_expression
-from booster_sym.relating import relating_functions
-from booster_sym.roots import transfer as rosenbrock_transfer
-from booster_sym.roots import zeros
-from booster_sym.summary1 import (
+from booster_sym.inputs.vehicle import load_vehicle
+from booster_sym.numeric.locus import Branch, LocusStep, successive_locus
+from booster_sym.numeric.roots import transfer as rosenbrock_transfer
+from booster_sym.numeric.roots import zeros
+from booster_sym.paper.check import check_against_paper, same_expression
+from booster_sym.symbolic.relating import relating_functions
+from booster_sym.symbolic.successive import (
     Compensation,
     fig2_symbols,
     in_primary_symbols,
@@ -78,8 +80,7 @@ from booster_sym.summary1 import (
     rf_delta_c2,
     successive,
 )
-from booster_sym.symbols import mode, p, symbol
-from booster_sym.vehicle import load_vehicle
+from booster_sym.symbolic.symbols import mode, p, symbol
 
 if not __package__:
     # run as a file (`python derivations/summary_1.py`): `derivations` is not an
@@ -248,7 +249,7 @@ def numeric(expr: sp.Expr, n: int, values: Mapping[str, float]
 
     The Fig. 2 symbols are replaced by their exact expressions in the vehicle
     constants (:func:`in_primary_symbols`), then by the vehicle's numbers: the
-    symbolic route, independent of :mod:`booster_sym.numeric`.
+    symbolic route, independent of :mod:`booster_sym.numeric.fig2`.
 
     Parameters
     ----------

@@ -17,7 +17,7 @@
 # Every other derivation starts *from* Equation Summary A-1. This one, the first
 # chapter, derives A-1 itself from a multibody model built with
 # `sympy.physics.mechanics`, independently of the engine's tagged A-1
-# (`booster_sym/equations.py`), and compares the two term by term:
+# (`booster_sym/symbolic/equations.py`), and compares the two term by term:
 #
 # * the booster with the nozzle locked is one body `F` with `n` assumed modes
 #   (free-free modes, generalized mass `m`, modal stiffness `m omega_i^2` and
@@ -69,8 +69,12 @@ from pathlib import Path
 import sympy as sp
 from sympy.physics import mechanics as me
 
-from booster_sym.equations import booster_symbols, check_beyond, equation_summary_A1
-from booster_sym.symbols import modes, p, symbol
+from booster_sym.symbolic.equations import (
+    booster_symbols,
+    check_beyond,
+    equation_summary_A1,
+)
+from booster_sym.symbolic.symbols import modes, p, symbol
 
 if not __package__:
     # run as a file (`python derivations/summary_A1.py`): the repository root
@@ -165,7 +169,7 @@ def _build(n: int, coordinates: str, mode_axis: str, tagged: bool,
     """Bodies, loads and Kane's equations of the vehicle.
 
     ``beyond`` names the terms beyond A-1 to include
-    (:data:`booster_sym.equations.BEYOND_A1`): ``"modal-aero"`` puts the normal
+    (:data:`booster_sym.symbolic.equations.BEYOND_A1`): ``"modal-aero"`` puts the normal
     force at the deflected centre of pressure ``P' = P + sum phi_p_i q_i``
     with the angle of attack of the local centre line there (turned by the
     mode slopes ``-sum lambda_p_i q_i``, and seeing the deflection rate
@@ -340,7 +344,7 @@ def multibody_equations(n: int, mode_axis: str = "elastic-axis",
     mode_axis : {"elastic-axis", "centre-line"}, default "elastic-axis"
         Where the modal deflection points (:data:`MODE_AXES`).
     beyond : tuple of str, default ()
-        Terms beyond A-1 in the model (:data:`booster_sym.equations.BEYOND_A1`:
+        Terms beyond A-1 in the model (:data:`booster_sym.symbolic.equations.BEYOND_A1`:
         ``"modal-aero"``, ``"pitch-damping"``); none: A-1's physics.
 
     Returns
@@ -551,7 +555,7 @@ def engine_equations(n: int, drag: str = "physics", beyond: tuple[str, ...] = ()
     drag : {"physics", "printed"}, default "physics"
         The form of A1-1's drag term.
     beyond : tuple of str, default ()
-        Terms beyond A-1 (:data:`booster_sym.equations.BEYOND_A1`).
+        Terms beyond A-1 (:data:`booster_sym.symbolic.equations.BEYOND_A1`).
 
     Returns
     -------
@@ -638,7 +642,7 @@ def compare(n: int, drag: str = "physics", mode_axis: str = "elastic-axis",
         ``"A1-9/thrust"``); the model's inertial ``a_x`` terms are attributed
         to thrust, drag and gravity through ``m a_x = T + C_D qS - m g cos(beta)``.
     beyond : tuple of str, default ()
-        Terms beyond A-1 in both (:data:`booster_sym.equations.BEYOND_A1`).
+        Terms beyond A-1 in both (:data:`booster_sym.symbolic.equations.BEYOND_A1`).
 
     Returns
     -------
@@ -825,7 +829,7 @@ def _markdown(text: str, ns: Sequence[int]) -> str:
 
 def _run(n: int) -> None:
     """All steps for ``n`` modes."""
-    from booster_sym.paper_check import load_errata
+    from booster_sym.paper.check import load_errata
     from derivations._steps import Checks, heading
 
     check = Checks("summary_A1")
@@ -965,7 +969,7 @@ def _run(n: int) -> None:
 
 def _beyond(n: int, check) -> None:
     """The two terms beyond A-1 (interpretation I3 relaxed), derived and compared."""
-    from booster_sym.equations import BEYOND_A1
+    from booster_sym.symbolic.equations import BEYOND_A1
 
     print(
         "  Relaxing I3: the normal force acts at the deflected centre of pressure\n"
@@ -998,8 +1002,8 @@ def _numbers(n: int, check) -> None:
 
     import numpy as np
 
-    from booster_sym.fullmodel import full_zeros_poles
-    from booster_sym.vehicle import builtin_vehicle
+    from booster_sym.inputs.vehicle import builtin_vehicle
+    from booster_sym.numeric.fullmodel import full_zeros_poles
 
     names = ("example", "paper_example", "rigid", "greensite_t000",
              "greensite_t072", "greensite_t150", "tail_wags_dog")
@@ -1038,7 +1042,7 @@ def _numbers(n: int, check) -> None:
                 print(f"    drag sign, {label}: zeros move by up to {rel:.2e} relative")
         pv = 0.7 + 3.0j
         ours = multibody_transfer(n, base, pv)
-        from booster_sym.fullmodel import full_model
+        from booster_sym.numeric.fullmodel import full_model
 
         eng = full_model(n).transfer(base, pv)
         rel = abs(ours - eng) / abs(eng)

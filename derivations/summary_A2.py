@@ -54,14 +54,20 @@ from pathlib import Path
 
 import sympy as sp
 
-from booster_sym.assumptions import ASSUMPTIONS, apply_assumptions
-from booster_sym.eliminate import (
+from booster_sym.paper.check import (
+    check_against_paper,
+    same_equation,
+    same_expression,
+)
+from booster_sym.paper.printed_forms import forms
+from booster_sym.symbolic.assumptions import ASSUMPTIONS, apply_assumptions
+from booster_sym.symbolic.eliminate import (
     a2_label,
     eliminate,
     equation_summary_A2,
     reduce_nozzle,
 )
-from booster_sym.equations import (
+from booster_sym.symbolic.equations import (
     INTERMEDIATES,
     Equation,
     EquationSummary,
@@ -69,14 +75,8 @@ from booster_sym.equations import (
     booster_symbols,
     equation_summary_A1,
 )
-from booster_sym.paper.printed_forms import forms
-from booster_sym.paper_check import (
-    check_against_paper,
-    same_equation,
-    same_expression,
-)
-from booster_sym.relating import relating_functions, transfer
-from booster_sym.symbols import epsilon, modes, p
+from booster_sym.symbolic.relating import relating_functions, transfer
+from booster_sym.symbolic.symbols import epsilon, modes, p
 
 if not __package__:
     # run as a file (`python derivations/summary_A2.py`): `derivations` is not an
@@ -475,7 +475,8 @@ for M in modes(N):
 def epsilon_rule(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """The approximate form by the rule ``m -> m/eps, I -> I/eps``, leading order.
 
-    Written out here, independently of :func:`booster_sym.relating.approximate`.
+    Written out here, independently of
+    :func:`booster_sym.symbolic.relating.approximate`.
 
     Parameters
     ----------

@@ -24,7 +24,7 @@
 # damping; the mode shape, the gimbal slope, the sensed slope `lambda_G`,
 # the resonance `omega_1 sqrt(a_bar_1)` against `omega_z1` and `omega_z0`, and
 # `(SR)_rd` drawn at random), computes the phases with
-# `booster_sym.table1.singularity_phases` (two routes, which must agree),
+# `booster_sym.numeric.phases.singularity_phases` (two routes, which must agree),
 # puts them in the printed table's columns and compares them with the hand
 # transcription `PRINTED_TABLE_1`; then the same with two modes. It writes
 # `derivations/table1.md`.
@@ -55,9 +55,9 @@ import numpy as np
 if __package__ in (None, ""):  # run as a file: the repository root on the path
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from booster_sym.model import BoosterModel  # noqa: E402
-from booster_sym.paper_check import load_errata  # noqa: E402
-from booster_sym.table1 import (  # noqa: E402
+from booster_sym.inputs.vehicle import builtin_vehicle  # noqa: E402
+from booster_sym.numeric.model import BoosterModel  # noqa: E402
+from booster_sym.numeric.phases import (  # noqa: E402
     CORRECTED_TABLE_1,
     PRINTED_TABLE_1,
     TABLE_1_ERRATA,
@@ -67,7 +67,7 @@ from booster_sym.table1 import (  # noqa: E402
     paper_columns,
     singularity_phases,
 )
-from booster_sym.vehicle import builtin_vehicle  # noqa: E402
+from booster_sym.paper.check import load_errata  # noqa: E402
 
 __all__ = ["Region", "REGIONS", "base_values", "draw_shape", "band_interval",
            "set_resonance", "sample_mode", "sample_vehicle",
@@ -535,7 +535,7 @@ def render(one: dict[str, list[Sample]], two: dict[tuple, list[Sample]],
         "`arg lim F(p) (p - s)^m / S_theta`, the root-locus angle criterion at "
         "`s` relative to the sign of `S_theta`; the table gives "
         "`lag = -phase` in `[0, 360)` "
-        "(`booster_sym.table1`, whose docstring says why this reading and "
+        "(`booster_sym.numeric.phases`, whose docstring says why this reading and "
         "what the others would give). Every value is computed twice, from the "
         "factorization (sum of angles) and from `F` itself on a small circle "
         "around `s`; the largest disagreement over every vehicle below is "

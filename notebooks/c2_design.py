@@ -23,11 +23,11 @@
 import numpy as np
 
 from booster_sym import BoosterModel
-from booster_sym.c2design import design_c2, requirements, with_c2
-from booster_sym.controller import Controller
-from booster_sym.loop import Loop
-from booster_sym.vehicle import builtin_vehicle
-from booster_sym.verdicts import analyze_loop
+from booster_sym.feedback.c2design import design_c2, requirements, with_c2
+from booster_sym.feedback.loop import Loop
+from booster_sym.feedback.verdicts import analyze_loop
+from booster_sym.inputs.controller import Controller
+from booster_sym.inputs.vehicle import builtin_vehicle
 
 vehicle = builtin_vehicle()
 loop = Loop(BoosterModel(vehicle), Controller(name="no compensation", S_oc=-1.0))

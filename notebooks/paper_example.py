@@ -21,9 +21,9 @@ from importlib import resources
 
 import numpy as np
 
-from booster_sym.model import BoosterModel
-from booster_sym.plots import write_locus_plots
-from booster_sym.vehicle import load_vehicle
+from booster_sym.inputs.vehicle import load_vehicle
+from booster_sym.numeric.model import BoosterModel
+from booster_sym.output.plots import write_locus_plots
 
 path = resources.files("booster_sym") / "data/vehicles/paper_example.toml"
 model = BoosterModel(load_vehicle(str(path)))

@@ -21,7 +21,7 @@ import numpy as np
 import sympy as sp
 
 from booster_sym import equation_summary_A1, equation_summary_A2, relating_functions
-from booster_sym.vehicle import builtin_vehicle
+from booster_sym.inputs.vehicle import builtin_vehicle
 
 # %% [markdown]
 # ## 1. Derive: A-1 as tagged terms, eliminated, simplified to A-2
@@ -84,7 +84,7 @@ assert np.allclose(BoosterModel.from_arrays(values, v.n_modes).row(100).zeros(),
 # ## 3. Compare: the simplified model against the unsimplified A-1
 
 # %%
-from booster_sym.compare import compare_levels  # noqa: E402
+from booster_sym.numeric.compare import compare_levels  # noqa: E402
 
 res = compare_levels(BoosterModel(v, "full"))
 for level in ("simplified", "approximate"):

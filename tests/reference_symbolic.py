@@ -2,9 +2,9 @@
 
 A second route for the numeric relating functions (the compiled Fig. 2 model,
 the exports): sympy's own ``lambdify`` of the n-mode symbolic expressions of
-:mod:`booster_sym.relating`, with nothing shared with the compiled model but
+:mod:`booster_sym.symbolic.relating`, with nothing shared with the compiled model but
 the symbolic derivation. Test-only; the library compiles in one place
-(:mod:`booster_sym.derivation`).
+(:mod:`booster_sym.symbolic.derivation`).
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from booster_sym.relating import relating_functions
-from booster_sym.symbols import p as p_symbol
+from booster_sym.symbolic.relating import relating_functions
+from booster_sym.symbolic.symbols import p as p_symbol
 
 
 @cache
@@ -46,7 +46,7 @@ def symbolic_function(name: str, n: int, form: str = "exact"
     name : str
         ``"RF_theta_bar"``, ``"RF_q_i"``, ``"PF_n"`` or ``"RF_delta_c2"``
         (the last one in the sum form of
-        :meth:`booster_sym.relating.RelatingFunctions.RF_delta_c2`).
+        :meth:`booster_sym.symbolic.relating.RelatingFunctions.RF_delta_c2`).
     n : int
         Number of bending modes.
     form : {"exact", "approx"}
@@ -55,7 +55,7 @@ def symbolic_function(name: str, n: int, form: str = "exact"
     -------
     callable
         ``f(pv, model)``, evaluated with numpy (``pv`` may be an array);
-        ``model`` is a :class:`~booster_sym.model.BoosterModel` of one vehicle
+        ``model`` is a :class:`~booster_sym.numeric.model.BoosterModel` of one vehicle
         or its glossary values (:meth:`BoosterModel.values`).
     """
     args, fns = _symbolic_functions(int(n), form)

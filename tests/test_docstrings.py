@@ -331,7 +331,8 @@ def test_docstrings(module_name: str) -> None:
 
 def test_walk_finds_the_package() -> None:
     names = _module_names()
-    assert f"{PACKAGE}.roots" in names and f"{PACKAGE}.paper.printed_forms" in names
+    assert f"{PACKAGE}.numeric.roots" in names
+    assert f"{PACKAGE}.paper.printed_forms" in names
 
 
 def _sample(a: int, b: float, *args, c: str = "", **kwargs) -> int:

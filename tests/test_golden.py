@@ -10,36 +10,10 @@ different BLAS may move the last digits of a float, so numbers are held to
 
 from __future__ import annotations
 
-import re
-
 import pytest
+from helpers import text_difference as _same
 
 from tests.golden.make_golden import OUT, cases, produce
-
-_NUMBER = re.compile(rb"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
-
-
-def _split(text: bytes) -> tuple[list[bytes], list[float]]:
-    """The text with its numbers cut out, and the numbers."""
-    numbers = [float(m) for m in _NUMBER.findall(text)]
-    return _NUMBER.split(text), numbers
-
-
-def _same(expected: bytes, got: bytes) -> str | None:
-    """None where the outputs agree; else what first differs."""
-    if expected == got:
-        return None
-    text_e, num_e = _split(expected)
-    text_g, num_g = _split(got)
-    if text_e != text_g or len(num_e) != len(num_g):
-        for k, (a, b) in enumerate(zip(text_e, text_g, strict=False)):
-            if a != b:
-                return f"text differs at piece {k}: {a[:200]!r} != {b[:200]!r}"
-        return "the outputs differ in length"
-    for k, (a, b) in enumerate(zip(num_e, num_g, strict=True)):
-        if abs(a - b) > 1e-9 * max(abs(a), abs(b)) + 1e-12:
-            return f"number {k} differs: {a!r} != {b!r}"
-    return None
 
 
 def test_the_cases_are_all_recorded():

@@ -1,6 +1,6 @@
 """Export the Fig. 2 relating functions to control-design tools and files.
 
-For one vehicle at one model level (a :class:`~booster_sym.model.BoosterModel`
+For one vehicle at one model level (a :class:`~booster_sym.numeric.model.BoosterModel`
 at ``"simplified"``: the exact Fig. 2 forms of A-2, or ``"approximate"``: the
 paper's approximate forms) :func:`relating_models` gives the relating
 functions as zero-pole-gain models :class:`ZPK` in the Laplace variable ``p``
@@ -17,7 +17,7 @@ key                       function            units
 
 One concept per module:
 
-:mod:`~booster_sym.export.zpk`
+:mod:`~booster_sym.numeric.zpk`
     The :class:`ZPK` value (immutable, named, conjugate-closed roots) and the
     layout of its roots; numpy only.
 :mod:`~booster_sym.export.functions`
@@ -73,7 +73,7 @@ from booster_sym.export.files import (
     write_export,
 )
 from booster_sym.export.functions import relating_models
-from booster_sym.export.zpk import ZPK
+from booster_sym.numeric.zpk import ZPK
 
 __all__ = [
     "ZPK",

@@ -1,4 +1,4 @@
-"""A :class:`~booster_sym.export.zpk.ZPK` as python-control and scipy objects.
+"""A :class:`~booster_sym.numeric.zpk.ZPK` as python-control and scipy objects.
 
 :func:`to_scipy` gives a ``scipy.signal.ZerosPolesGain`` (the roots as they
 are); :func:`to_control` a python-control ``TransferFunction`` built by
@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from booster_sym.export.functions import signals
-from booster_sym.export.zpk import ZPK, conjugate_closed, evaluation_point, split_roots
+from booster_sym.numeric.zpk import ZPK, conjugate_closed, evaluation_point, split_roots
 
 __all__ = ["to_control", "to_scipy", "to_statespace"]
 

@@ -24,7 +24,7 @@
     :func:`load_export` reads ``DATA`` back with :func:`ast.literal_eval` and
     never executes the file.
 
-Every file is written atomically (:func:`booster_sym._io.atomic_write`: a
+Every file is written atomically (:func:`booster_sym._base.io.atomic_write`: a
 temporary file in the same directory, then :func:`os.replace`), so an error
 leaves no half-written file behind.
 """
@@ -43,10 +43,16 @@ from typing import IO, Any
 
 import numpy as np
 
-from booster_sym._io import atomic_write
+from booster_sym._base.io import atomic_write
 from booster_sym.export.convert import to_control, to_scipy, to_statespace
-from booster_sym.export.functions import as_model, relating_models, signals
-from booster_sym.export.zpk import ZPK
+from booster_sym.export.functions import (
+    FIG2_LEVELS,
+    check_form,
+    relating_models,
+    signals,
+)
+from booster_sym.numeric.model import as_model
+from booster_sym.numeric.zpk import ZPK
 
 __all__ = ["FORMATS", "FORMAT_NAME", "ExportData", "export_document",
            "write_export", "load_export"]
@@ -63,15 +69,6 @@ _UNITS = (
     "theta_bar, delta, delta_a, delta_c'' in rad; bending coordinates q_i in m "
     "(mode shapes normalized to the total mass m)"
 )
-
-
-def _model(source: Any, form: str | None, what: str) -> Any:
-    """The model of an export; a Vehicle is accepted without a warning."""
-    from booster_sym.model import BoosterModel
-
-    vehicle = (not isinstance(source, BoosterModel) and hasattr(source, "values")
-               and hasattr(source, "modes"))
-    return as_model(source, form, what=what, warn=not vehicle, stacklevel=4)
 
 
 def export_document(model: Any, form: str | None = None, target: str = "json",
@@ -102,7 +99,10 @@ def export_document(model: Any, form: str | None = None, target: str = "json",
     ValueError
         If a given ``models`` entry has a non-finite root or gain.
     """
-    model = _model(model, form, "export_document")
+    if form is not None:
+        check_form(form)
+    model = as_model(model, form=form, what="export_document", single=True,
+                     levels=FIG2_LEVELS, deprecated=("mapping",), stacklevel=4)
     notes: list[str] = []
     models = relating_models(model, notes=notes) if models is None else models
     functions: dict[str, Any] = {}
@@ -251,7 +251,7 @@ def write_export(model: Any, fmt: str, path: str | os.PathLike[str],
         model it must be omitted or equal ``model.form``.
     controller : Controller, optional
         Also export the loop ``PF_bcs`` and the closed loop
-        ``PF_bcs_theta_c_delta`` (:meth:`booster_sym.loop.Loop.zpk`), both
+        ``PF_bcs_theta_c_delta`` (:meth:`booster_sym.feedback.loop.Loop.zpk`), both
         proper: ``RF_delta_c2`` alone is improper by one (the rate gyro
         differentiates), the actuator in the loop makes it proper.
 
@@ -268,12 +268,15 @@ def write_export(model: Any, fmt: str, path: str | os.PathLike[str],
     if fmt not in FORMATS:
         raise ValueError(f"unknown export format {fmt!r}; choose one of: "
                          f"{', '.join(FORMATS)}")
-    model = _model(model, form, "write_export")
+    if form is not None:
+        check_form(form)
+    model = as_model(model, form=form, what="write_export", single=True,
+                     levels=FIG2_LEVELS, deprecated=("mapping",), stacklevel=4)
     out = Path(os.fspath(path))
     models = None
     if controller is not None:
         from booster_sym.export.functions import relating_models
-        from booster_sym.loop import Loop
+        from booster_sym.feedback.loop import Loop
 
         notes: list[str] = []
         models = dict(relating_models(model, notes=notes))

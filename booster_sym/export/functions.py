@@ -1,11 +1,11 @@
-"""The Fig. 2 relating functions of a :class:`~booster_sym.model.BoosterModel` as ZPK.
+"""The Fig. 2 relating functions of a :class:`~.numeric.model.BoosterModel` as ZPK.
 
 :func:`relating_models` reads everything from the model:
 
 * the poles are the Fig. 2 poles of :meth:`BoosterModel.fig2`
   (``p^2`` and the mode quadratics; the nozzle quadratic for ``PF_n``);
 * the zeros of the second-order paths are the roots of ``p^2 + omega_z^2``
-  (:func:`booster_sym.numeric.quadratic_roots`; none where ``l_i = 0``), the
+  (:func:`booster_sym.numeric.fig2.quadratic_roots`; none where ``l_i = 0``), the
   zeros of ``RF_delta_c2`` those of :meth:`BoosterModel.zero_set` (the
   structured root finder: its numerator has degree ``2n + 3`` with
   coefficients spanning many decades, so it is never expanded);
@@ -20,18 +20,19 @@
 from __future__ import annotations
 
 import math
-import warnings
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable
 from typing import Any
 
-from booster_sym.export.zpk import ZPK, conjugate_closed, evaluation_point
-from booster_sym.levels import FORMS, MODELS
-from booster_sym.numeric import quadratic_roots, warn_case
+from booster_sym._base.levels import FORMS
+from booster_sym.numeric.fig2 import quadratic_roots, warn_case
+from booster_sym.numeric.model import as_model
+from booster_sym.numeric.zpk import ZPK, conjugate_closed, evaluation_point
 
-__all__ = ["relating_models", "as_model", "signals", "check_form", "FORMS",
+__all__ = ["relating_models", "signals", "check_form", "FORMS", "FIG2_LEVELS",
            "FUNCTION_SIGNALS", "MISMATCH_RTOL"]
 
-_LEVEL_OF_FORM = {form: level for level, form in MODELS.items()}
+FIG2_LEVELS = ("simplified", "approximate")
+"""The levels the Fig. 2 relating functions exist at."""
 
 FUNCTION_SIGNALS: dict[str, tuple[str, str, str, str]] = {
     "RF_theta_bar": ("delta", "theta_bar", "rad/rad",
@@ -95,71 +96,6 @@ def check_form(form: str) -> None:
         raise ValueError(f"form must be one of {', '.join(FORMS)}, got {form!r}")
 
 
-def as_model(source: Any, form: str | None = None, *, what: str = "relating_models",
-             warn: bool = True, stacklevel: int = 3) -> Any:
-    """The :class:`~booster_sym.model.BoosterModel` an export reads.
-
-    Parameters
-    ----------
-    source : BoosterModel, Vehicle or mapping
-        A model is used as it is. A :class:`~booster_sym.vehicle.Vehicle` or a
-        value mapping (deprecated) becomes ``BoosterModel`` at the level of
-        ``form``.
-    form : {"exact", "approx"}, optional
-        Default ``"exact"`` for a vehicle or mapping; for a model, the model's
-        own form (another one is an error).
-    what : str
-        The caller's name, for the messages.
-    warn : bool
-        Issue a :class:`DeprecationWarning` for a vehicle or a mapping.
-    stacklevel : int
-        Of that warning (3: the caller of the function calling this one).
-
-    Returns
-    -------
-    BoosterModel
-        One vehicle at the simplified or approximate level.
-
-    Raises
-    ------
-    ValueError
-        An unknown form, a form other than the model's, a batch or a full-level
-        model.
-    TypeError
-        For anything else.
-    """
-    from booster_sym.model import BoosterModel
-
-    if form is not None:
-        check_form(form)
-    if isinstance(source, BoosterModel):
-        model = source
-        if form is not None and form != model.form:
-            raise ValueError(f"{what}: form {form!r} conflicts with the model's "
-                             f"level {model.level!r} (form {model.form!r})")
-    else:
-        level = _LEVEL_OF_FORM[form or "exact"]
-        if hasattr(source, "values") and hasattr(source, "modes"):
-            kind = "a Vehicle"
-            model = BoosterModel(source, level)
-        elif isinstance(source, Mapping):
-            kind = "a value mapping"
-            model = BoosterModel.from_values(source, level, name="<values>")
-        else:
-            raise TypeError(f"{what}: expected a BoosterModel, got "
-                            f"{type(source).__name__}")
-        if warn:
-            warnings.warn(f"{what}({kind}, form) is deprecated; pass "
-                          f"BoosterModel(vehicle, level) instead",
-                          DeprecationWarning, stacklevel=stacklevel)
-    if model.batch:
-        raise ValueError(f"{what} is per vehicle: take model.row(k) of a batch")
-    if model.level == "full":
-        raise ValueError(f"{what}: the Fig. 2 relating functions exist at the "
-                         "'simplified' and 'approximate' levels, not 'full'")
-    return model
-
-
 MISMATCH_RTOL = 1e-6
 """A fitted model that differs from the relating function by more than this
 (relative, at the test point) is written with a warning naming the function."""
@@ -174,7 +110,7 @@ def _fit(name: str, zs: Iterable[complex], ps: Iterable[complex],
     its imaginary part is more than :data:`MISMATCH_RTOL` of it (the roots
     reproduce ``f`` only approximately: ill-conditioned zeros), a note naming
     the function and the mismatch is added to ``notes`` and issued as a
-    :class:`~booster_sym.numeric.ModelWarning`.
+    :class:`~booster_sym.numeric.fig2.ModelWarning`.
     """
     zs, ps = conjugate_closed(zs), conjugate_closed(ps)
     pt = evaluation_point(zs + ps, scale)
@@ -206,7 +142,7 @@ def relating_models(model: Any, form: str | None = None,
     ----------
     model : BoosterModel
         One vehicle at the ``"simplified"`` (exact Fig. 2 forms) or
-        ``"approximate"`` level. A :class:`~booster_sym.vehicle.Vehicle` (or
+        ``"approximate"`` level. A :class:`~booster_sym.inputs.vehicle.Vehicle` (or
         its value mapping) is still accepted, with a
         :class:`DeprecationWarning`, for one release.
     form : {"exact", "approx"}, optional
@@ -225,19 +161,22 @@ def relating_models(model: Any, form: str | None = None,
 
     Warns
     -----
-    booster_sym.numeric.ModelWarning
+    booster_sym.numeric.fig2.ModelWarning
         For degenerate modes (``l_i = 0``: no zeros for ``RF_q_i``;
         ``a_bar_i <= 0``: real poles).
 
     Examples
     --------
-    >>> from booster_sym.model import BoosterModel
-    >>> from booster_sym.vehicle import builtin_vehicle
+    >>> from booster_sym.numeric.model import BoosterModel
+    >>> from booster_sym.inputs.vehicle import builtin_vehicle
     >>> models = relating_models(BoosterModel(builtin_vehicle(), "simplified"))
     >>> list(models)[-1], models["RF_delta_c2"].relative_degree
     ('RF_delta_c2', -1)
     """
-    model = as_model(model, form)
+    if form is not None:
+        check_form(form)
+    model = as_model(model, form=form, what="relating_models", single=True,
+                     levels=FIG2_LEVELS, deprecated=("vehicle", "mapping"))
     fig2 = model.fig2()
     omega = model.mode_array("omega")
     w_ref = float(model.reference_frequency())

@@ -1,9 +1,9 @@
 """The symbolic side of the exports: ``sympy.physics.control`` objects.
 
-:func:`to_sympy` writes a :class:`~booster_sym.export.zpk.ZPK` as a
+:func:`to_sympy` writes a :class:`~booster_sym.numeric.zpk.ZPK` as a
 ``TransferFunction`` in ``p`` kept in real linear and quadratic factors;
 :func:`symbolic_transfer_function` turns the engine's symbolic relating
-functions (:func:`booster_sym.relating.relating_functions`) into
+functions (:func:`booster_sym.symbolic.relating.relating_functions`) into
 ``TransferFunction`` objects.
 
 This is the only export module that imports sympy.
@@ -17,9 +17,9 @@ from typing import Any
 import sympy as sp
 
 from booster_sym.export.functions import check_form
-from booster_sym.export.zpk import ZPK, split_roots
-from booster_sym.relating import relating_functions
-from booster_sym.symbols import p as p_symbol
+from booster_sym.numeric.zpk import ZPK, split_roots
+from booster_sym.symbolic.relating import relating_functions
+from booster_sym.symbolic.symbols import p as p_symbol
 
 __all__ = ["to_sympy", "symbolic_transfer_function"]
 
@@ -39,7 +39,7 @@ def to_sympy(zpk: ZPK, var: sp.Symbol = p_symbol) -> Any:
     Parameters
     ----------
     zpk : ZPK
-    var : sympy.Symbol, default booster_sym.symbols.p
+    var : sympy.Symbol, default booster_sym.symbolic.symbols.p
         The Laplace variable.
 
     Returns
@@ -63,8 +63,8 @@ def symbolic_transfer_function(expr: str | sp.Expr, n: int = 0,
     ----------
     expr : str or sympy.Expr
         A rational expression in ``p`` (e.g. a value of
-        :meth:`booster_sym.relating.RelatingFunctions.functions` or
-        :meth:`~booster_sym.relating.RelatingFunctions.RF_delta_c2`), or the
+        :meth:`booster_sym.symbolic.relating.RelatingFunctions.functions` or
+        :meth:`~booster_sym.symbolic.relating.RelatingFunctions.RF_delta_c2`), or the
         name of one: ``"RF_theta_bar"``, ``"RF_q_i"``, ``"PF_n"``,
         ``"RF_delta_c2"``.
     n : int, default 0
@@ -75,7 +75,7 @@ def symbolic_transfer_function(expr: str | sp.Expr, n: int = 0,
     Returns
     -------
     sympy.physics.control.TransferFunction
-        In ``booster_sym.symbols.p``, numerator and denominator from
+        In ``booster_sym.symbolic.symbols.p``, numerator and denominator from
         :func:`sympy.together` (not expanded or cancelled).
     """
     from sympy.physics.control import TransferFunction

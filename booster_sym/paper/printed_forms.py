@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from booster_sym.symbols import ModeSymbols, mode, p, symbol
+from booster_sym.symbolic.symbols import ModeSymbols, mode, p, symbol
 
 __all__ = [
     "PrintedForm",

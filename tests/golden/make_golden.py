@@ -74,7 +74,7 @@ def cases() -> list[tuple[str, list[str], str | None]]:
 
 def produce(name: str, args: list[str], writes: str | None) -> bytes:
     """The bytes a case produces, in this process: its stdout, or the file it writes."""
-    from booster_sym.cli import main as cli_main
+    from booster_sym.cli.app import main as cli_main
 
     with tempfile.TemporaryDirectory() as tmp:
         suffix = writes[4:] if writes and writes.startswith("file") else ""
