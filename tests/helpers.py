@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 from hypothesis import strategies as st
 
+from booster_sym.inputs.controller import Rational as _Rational
 from booster_sym.inputs.vehicle import builtin_vehicle, load_vehicle
 from booster_sym.numeric.fig2 import numeric_model
 
@@ -549,3 +550,34 @@ def text_difference(expected: bytes | str, got: bytes | str,
         if abs(a - b) > rtol * max(abs(a), abs(b)) + 1e-12:
             return f"number {k} differs: {a!r} != {b!r}"
     return None
+
+
+# ----------------------------------------------------------------------
+# loops (test_loop, test_verdicts)
+
+
+LEAD = _Rational((1 / 25.0, 1.0), (1 / 60.0, 1.0))           # c1: unit DC gain
+
+
+NOTCH = _Rational((1 / 900.0, 2 * 0.1 / 30.0, 1.0), (1 / 400.0, 2 * 0.7 / 20.0, 1.0))
+
+
+LOWPASS = _Rational((1.0,), (1 / 625.0, 2 * 0.5 / 25.0, 1.0))
+
+
+def nozzle(m) -> Any:
+    """The model's own nozzle-actuator quadratic as a controller's actuator."""
+    from booster_sym.inputs.controller import Actuator
+
+    return Actuator("second_order", omega=float(m.constant("omega_n")),
+                    zeta=float(m.constant("zeta_n")))
+
+
+def control_open_loop(m, c):
+    """The open loop from the exported (RF)_b and python-control units."""
+    import control
+
+    rf = m.to_control()
+    units = [control.tf(list(u.num), list(u.den)) for u in
+             (c.c2, c.delay_rational(), c.actuator.rational())]
+    return c.S_oc * units[0] * units[1] * units[2] * rf

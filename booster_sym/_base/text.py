@@ -13,10 +13,12 @@ an HTML page or a figure shows. Two views of the same rule:
 
 from __future__ import annotations
 
+import difflib
 import unicodedata
+from collections.abc import Iterable
 from typing import Any
 
-__all__ = ["printable", "one_line", "is_control", "SPACES", "BIDI"]
+__all__ = ["printable", "one_line", "is_control", "suggestion", "SPACES", "BIDI"]
 
 SPACES = frozenset("\t\n\r\v\f\x85\u2028\u2029")
 """Line and page breaks: a space in one line of text (:func:`printable`)."""
@@ -101,3 +103,29 @@ def one_line(text: Any) -> str:
         if is_control(ch, breaks=True) else ch
         for ch in text
     )
+
+
+def suggestion(key: str, valid: Iterable[str], what: str = "valid keys") -> str:
+    """``"; did you mean 'X'?"`` for the valid key closest to ``key``.
+
+    Parameters
+    ----------
+    key : str
+        What the user wrote.
+    valid : iterable of str
+        What is accepted.
+    what : str
+        The word for them, where none is close (``"; valid keys: a, b"``).
+
+    Returns
+    -------
+    str
+    """
+    valid = tuple(valid)
+    lowered = {v.lower(): v for v in valid}
+    if key.lower() in lowered:
+        return f"; did you mean {lowered[key.lower()]!r}?"
+    close = difflib.get_close_matches(key.lower(), list(lowered), n=1, cutoff=0.6)
+    if close:
+        return f"; did you mean {lowered[close[0]]!r}?"
+    return f"; {what}: {', '.join(valid)}"

@@ -557,7 +557,7 @@ def _parameter_locus(args: argparse.Namespace) -> int:
                                           if controller is not None else [])
         if args.vary not in valid and not (controller is not None
                                            and args.vary.startswith("c")):
-            from booster_sym.inputs.vehicle import _suggestion
+            from booster_sym._base.text import suggestion as _suggestion
 
             raise _InputError("--vary", f"unknown parameter {args.vary!r}"
                               + _suggestion(args.vary, valid, "parameters"))

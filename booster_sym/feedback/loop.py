@@ -102,10 +102,7 @@ class Loop:
                          full_io=LOOP_IO)
         self.controller = controller
         if controller.SR_rd is not None:
-            values = model.values()
-            values["SR_rd"] = float(controller.SR_rd)
-            model = BoosterModel.from_values(values, model.level, model.input,
-                                             model.assumptions, name=model.name)
+            model = model.with_values({"SR_rd": float(controller.SR_rd)})
         self.model = model
         """The vehicle of the loop (with the controller's SR_rd)."""
         act = controller.actuator

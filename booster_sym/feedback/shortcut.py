@@ -358,13 +358,11 @@ def shortcut_loop(loop: Loop, at: str = "resonance") -> Loop:
                if not (math.isfinite(lig[i]) and math.isfinite(lrg[i]))]
         raise ValueError(f"no effective slopes for mode(s) {bad}: the rigid-body "
                          "compensation c_r vanishes at the matching point")
-    values = model.values()
+    slopes = {}
     for i in range(model.n_modes):
-        values[f"lambda_ig_{i + 1}"] = float(lig[i])
-        values[f"lambda_rg_{i + 1}"] = float(lrg[i])
-    eff = BoosterModel.from_values(values, model.level, model.input,
-                                   model.assumptions,
-                                   name=f"{model.name} (effective slopes)")
+        slopes[f"lambda_ig_{i + 1}"] = float(lig[i])
+        slopes[f"lambda_rg_{i + 1}"] = float(lrg[i])
+    eff = model.with_values(slopes, name=f"{model.name} (effective slopes)")
     c_r = rigid_compensation(loop.c1, loop.c3, SR)
     ctrl: Controller = dataclasses.replace(loop.controller, c1=UNITY, c3=UNITY,
                                            c2=_times(loop.controller.c2, c_r))

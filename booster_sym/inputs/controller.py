@@ -50,12 +50,11 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym.inputs.validate import loads, number, read_file
 from booster_sym.inputs.vehicle import (
     VehicleError,
     _describe,
-    _loads,
     _one_line,
-    _read_file,
     _suggestion,
 )
 
@@ -373,23 +372,9 @@ def _err(file: str, where: str, message: str) -> ControllerError:
     return ControllerError(file, where, message)
 
 
-def _num(file: str, where: str, value: Any, sign: str = "any") -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        hint = " (write numbers without quotes)" if isinstance(value, str) else ""
-        raise _err(file, where, f"expected a number, got {_describe(value)}{hint}")
-    try:
-        x = float(value)
-    except OverflowError:
-        raise _err(file, where, "number is too large for a float") from None
-    if not math.isfinite(x):
-        raise _err(file, where, f"must be finite, got {x!r}")
-    if sign == "positive" and not x > 0:
-        raise _err(file, where, f"must be > 0, got {x!r}")
-    if sign == "nonnegative" and not x >= 0:
-        raise _err(file, where, f"must be >= 0, got {x!r}")
-    if sign == "nonzero" and x == 0:
-        raise _err(file, where, "must be non-zero")
-    return x
+def _number(file: str, where: str, value: Any, sign: str = "any") -> float:
+    """One number of a controller file (:func:`booster_sym.inputs.validate.number`)."""
+    return number(file, where, value, sign, ControllerError)
 
 
 def _keys(file: str, prefix: str, table: Mapping[str, Any], valid: Sequence[str]
@@ -406,7 +391,7 @@ def _coefficients(file: str, where: str, value: Any) -> tuple[float, ...]:
                    f"power first), got {_describe(value)}")
     if len(value) > _MAX_ORDER + 1:
         raise _err(file, where, f"degree {len(value) - 1}: at most {_MAX_ORDER}")
-    return tuple(_num(file, f"{where}[{k}]", c) for k, c in enumerate(value))
+    return tuple(_number(file, f"{where}[{k}]", c) for k, c in enumerate(value))
 
 
 def _roots(file: str, where: str, value: Any) -> list[complex]:
@@ -418,7 +403,7 @@ def _roots(file: str, where: str, value: Any) -> list[complex]:
         at = f"{where}[{k}]"
         if not isinstance(entry, list) or len(entry) != 2:
             raise _err(file, at, f"expected [re, im], got {_describe(entry)}")
-        re_, im = (_num(file, f"{at}[{j}]", x) for j, x in enumerate(entry))
+        re_, im = (_number(file, f"{at}[{j}]", x) for j, x in enumerate(entry))
         if im < 0:
             raise _err(file, at, "write a conjugate pair once, with im > 0")
         if re_ == 0 and im == 0:
@@ -495,11 +480,14 @@ def _actuator(file: str, table: Any) -> Actuator:
             raise _err(file, f"actuator.{k}", f"missing (model {model!r} needs "
                        f"{', '.join(need)})")
     if model == "lag":
-        return Actuator("lag", tau=_num(file, "actuator.tau", table["tau"], "positive"))
+        return Actuator("lag", tau=_number(file, "actuator.tau", table["tau"],
+                                           "positive"))
     if model == "second_order":
         return Actuator("second_order",
-                        omega=_num(file, "actuator.omega", table["omega"], "positive"),
-                        zeta=_num(file, "actuator.zeta", table["zeta"], "nonnegative"))
+                        omega=_number(file, "actuator.omega", table["omega"],
+                                      "positive"),
+                        zeta=_number(file, "actuator.zeta", table["zeta"],
+                                     "nonnegative"))
     return Actuator("vehicle")
 
 
@@ -531,10 +519,10 @@ def controller_from_dict(data: Mapping[str, Any], file: str = "<controller>"
     name = data.get("name", os.path.splitext(os.path.basename(file))[0] or "controller")
     if not isinstance(name, str):
         raise _err(file, "name", f"expected a string, got {_describe(name)}")
-    S_oc = _num(file, "S_oc", data["S_oc"], "nonzero")
-    SR_rd = _num(file, "SR_rd", data["SR_rd"], "nonnegative") if "SR_rd" in data \
+    S_oc = _number(file, "S_oc", data["S_oc"], "nonzero")
+    SR_rd = _number(file, "SR_rd", data["SR_rd"], "nonnegative") if "SR_rd" in data \
         else None
-    delay = _num(file, "delay", data.get("delay", 0.0), "nonnegative")
+    delay = _number(file, "delay", data.get("delay", 0.0), "nonnegative")
     order = data.get("pade_order", 3)
     if isinstance(order, bool) or not isinstance(order, int) or not 1 <= order <= 10:
         raise _err(file, "pade_order", f"expected an integer 1..10, got "
@@ -546,7 +534,7 @@ def controller_from_dict(data: Mapping[str, Any], file: str = "<controller>"
         r = data["S_oc_range"]
         if not isinstance(r, list) or len(r) != 2:
             raise _err(file, "S_oc_range", f"expected [lo, hi], got {_describe(r)}")
-        lo, hi = (_num(file, f"S_oc_range[{k}]", x) for k, x in enumerate(r))
+        lo, hi = (_number(file, f"S_oc_range[{k}]", x) for k, x in enumerate(r))
         if not lo < hi:
             raise _err(file, "S_oc_range", f"expected lo < hi, got [{lo!r}, {hi!r}]")
         rng = (lo, hi)
@@ -575,8 +563,8 @@ def load_controller(path: str | os.PathLike[str]) -> Controller:
         A missing or unreadable file (field ``<file>``), bad TOML (``<toml>``)
         or a bad controller.
     """
-    file, raw = _read_file(path, ControllerError)
-    return controller_from_dict(_loads(raw, file, ControllerError), file)
+    file, raw = read_file(path, ControllerError)
+    return controller_from_dict(loads(raw, file, ControllerError), file)
 
 
 # ----------------------------------------------------------------------
@@ -642,7 +630,7 @@ def builtin_controller(name: str) -> Controller:
     from booster_sym._base.shipped import shipped_bytes
 
     _, raw = shipped_bytes("controllers", name)
-    return controller_from_dict(_loads(raw, label, ControllerError), label)
+    return controller_from_dict(loads(raw, label, ControllerError), label)
 
 
 def find_controller(arg: str) -> Controller:

@@ -39,7 +39,6 @@ reported, not analysed.
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -47,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym.inputs.validate import number
 from booster_sym.inputs.vehicle import (
     AERO_KEYS,
     BOOSTER_KEYS,
@@ -314,15 +314,9 @@ def _err(file: str, where: str, message: str) -> DispersionError:
     return DispersionError(file, where, message)
 
 
-def _finite(file: str, where: str, value: Any, sign: str = "any") -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise _err(file, where, f"expected a number, got {type(value).__name__}")
-    x = float(value)
-    if not math.isfinite(x):
-        raise _err(file, where, f"must be finite, got {x!r}")
-    if sign == "nonnegative" and x < 0:
-        raise _err(file, where, f"must be >= 0, got {x!r}")
-    return x
+def _number(file: str, where: str, value: Any, sign: str = "any") -> float:
+    """One number of a dispersion file (:func:`booster_sym.inputs.validate.number`)."""
+    return number(file, where, value, sign, DispersionError)
 
 
 def dispersion_from_dict(data: Mapping[str, Any], file: str = "<dispersions>"
@@ -388,10 +382,10 @@ def dispersion_from_dict(data: Mapping[str, Any], file: str = "<dispersions>"
             raise _err(file, f"{where}.relative", "must be true or false")
         kw: dict[str, Any] = {}
         if dist in ("normal", "lognormal"):
-            kw["sigma"] = _finite(file, f"{where}.sigma", spec["sigma"], "nonnegative")
+            kw["sigma"] = _number(file, f"{where}.sigma", spec["sigma"], "nonnegative")
         else:
-            kw["low"] = _finite(file, f"{where}.low", spec["low"])
-            kw["high"] = _finite(file, f"{where}.high", spec["high"])
+            kw["low"] = _number(file, f"{where}.low", spec["low"])
+            kw["high"] = _number(file, f"{where}.high", spec["high"])
             if not kw["low"] < kw["high"]:
                 raise _err(file, f"{where}.high", f"must exceed low ({kw['low']!r}), "
                            f"got {kw['high']!r}")
@@ -428,7 +422,7 @@ def dispersion_from_dict(data: Mapping[str, Any], file: str = "<dispersions>"
             raise _err(file, f"{where}.between", "a parameter with itself")
         if "rho" not in entry:
             raise _err(file, f"{where}.rho", "missing")
-        rho = _finite(file, f"{where}.rho", entry["rho"])
+        rho = _number(file, f"{where}.rho", entry["rho"])
         if not -1 < rho < 1:
             raise _err(file, f"{where}.rho", f"must be in (-1, 1), got {rho!r}")
         i, j = index[pair[0]], index[pair[1]]
@@ -460,10 +454,10 @@ def load_dispersion(path: str | os.PathLike[str]) -> Dispersion:
     ------
     DispersionError
     """
-    from booster_sym.inputs.vehicle import _loads, _read_file
+    from booster_sym.inputs.validate import loads, read_file
 
-    file, raw = _read_file(path, DispersionError)
-    return dispersion_from_dict(_loads(raw, file, DispersionError), file)
+    file, raw = read_file(path, DispersionError)
+    return dispersion_from_dict(loads(raw, file, DispersionError), file)
 
 
 def builtin_dispersion_names() -> list[str]:
@@ -502,7 +496,7 @@ def find_dispersion(arg: str) -> Dispersion:
     if found is None:
         raise DispersionError(arg, "<file>", "file not found (built-in dispersions: "
                               + ", ".join(builtin_dispersion_names()) + ")")
-    from booster_sym.inputs.vehicle import _loads
+    from booster_sym.inputs.validate import loads
 
     label = f"<built-in dispersions:{arg}>"
-    return dispersion_from_dict(_loads(found[1], label, DispersionError), label)
+    return dispersion_from_dict(loads(found[1], label, DispersionError), label)

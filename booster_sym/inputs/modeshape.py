@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym.inputs.validate import numbers
 from booster_sym.inputs.vehicle import VehicleError, VehicleWarning
 
 __all__ = ["ModeShape", "SHAPE_KEYS", "SLOPE_TOLERANCE", "check_shapes",
@@ -125,17 +126,8 @@ class ModeShape:
 
 
 def _numbers(file: str, where: str, value: Any) -> np.ndarray:
-    if not isinstance(value, list) or len(value) < 2:
-        raise VehicleError(file, where, "must be an array of at least 2 numbers")
-    out = []
-    for k, x in enumerate(value, start=1):
-        if isinstance(x, bool) or not isinstance(x, int | float):
-            raise VehicleError(file, f"{where}[{k}]", f"expected a number, got "
-                               f"{type(x).__name__}")
-        if not math.isfinite(float(x)):
-            raise VehicleError(file, f"{where}[{k}]", f"must be finite, got {x!r}")
-        out.append(float(x))
-    return np.array(out)
+    """A table column (:func:`booster_sym.inputs.validate.numbers`)."""
+    return np.array(numbers(file, where, value, error=VehicleError))
 
 
 def split_shapes(data: Mapping[str, Any], file: str

@@ -51,14 +51,13 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym.inputs.validate import loads, read_file
 from booster_sym.inputs.vehicle import (
     AERO_KEYS,
     BOOSTER_KEYS,
     MODE_KEYS,
     VehicleError,
     VehicleWarning,
-    _loads,
-    _read_file,
     _suggestion,
     mode_key,
     vehicle_from_dict,
@@ -375,7 +374,7 @@ def _parse_csv(text: str, file: str) -> Profile:
 
 
 def _parse_toml(raw: bytes, file: str) -> Profile:
-    data = _loads(raw, file, ProfileError)
+    data = loads(raw, file, ProfileError)
     for key in data:
         if key not in ("name", "source", "rows"):
             raise _err(file, key, f"unknown key {key!r}"
@@ -412,7 +411,7 @@ def load_profile(path: str | os.PathLike[str]) -> Profile:
     ProfileError
         Missing or unreadable file (``<file>``), bad syntax, bad contents.
     """
-    file, raw = _read_file(path, ProfileError)
+    file, raw = read_file(path, ProfileError)
     if file.lower().endswith(".toml"):
         return _parse_toml(raw, file)
     try:

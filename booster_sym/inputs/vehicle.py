@@ -60,17 +60,18 @@ Field names in messages are dotted paths with 1-based mode numbers, such as
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
 import os
 import sys
-import tomllib
 import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from booster_sym._base.text import one_line as _one_line
+from booster_sym._base.text import suggestion as _suggestion
+from booster_sym.inputs.validate import InputError, loads, number, read_file
+from booster_sym.inputs.validate import describe as _describe
 
 __all__ = [
     "VehicleError",
@@ -206,7 +207,7 @@ _L_I_RTOL = 1e-12
 _OMEGA_RTOL = 1e-12
 
 
-class VehicleError(ValueError):
+class VehicleError(InputError):
     """A vehicle file or dictionary that cannot be used.
 
     Parameters
@@ -222,18 +223,9 @@ class VehicleError(ValueError):
 
     Notes
     -----
-    ``str(err)`` is always one line: ``"{file}: {field}: {message}"``.
+    ``str(err)`` is always one line: ``"{file}: {field}: {message}"``; every
+    input's error (``ControllerError``, ``ProfileError``, ...) is one of these.
     """
-
-    def __init__(self, file: str, field: str, message: str) -> None:
-        super().__init__(str(file), str(field), str(message))
-        self.file = str(file)
-        self.field = str(field)
-        self.message = str(message)
-
-    def __str__(self) -> str:
-        """Return ``"{file}: {field}: {message}"`` on one line."""
-        return _one_line(f"{self.file}: {self.field}: {self.message}")
 
 
 class VehicleWarning(UserWarning):
@@ -513,56 +505,6 @@ class Vehicle:
 # validation
 
 
-def _suggestion(key: str, valid: Iterable[str], what: str = "valid keys") -> str:
-    """``"; did you mean 'X'?"`` for the valid key closest to ``key``."""
-    valid = tuple(valid)
-    lowered = {v.lower(): v for v in valid}
-    if key.lower() in lowered:
-        return f"; did you mean {lowered[key.lower()]!r}?"
-    close = difflib.get_close_matches(key.lower(), list(lowered), n=1, cutoff=0.6)
-    if close:
-        return f"; did you mean {lowered[close[0]]!r}?"
-    return f"; {what}: {', '.join(valid)}"
-
-
-def _describe(value: Any) -> str:
-    """Short type-and-value description of a rejected TOML value."""
-    kinds = {
-        bool: "boolean",
-        str: "string",
-        list: "array",
-        dict: "table",
-    }
-    kind = next(
-        (name for typ, name in kinds.items() if isinstance(value, typ)),
-        type(value).__name__,
-    )
-    text = repr(value)
-    if len(text) > 40:
-        text = text[:37] + "..."
-    return f"{kind} {text}"
-
-
-def _number(file: str, where: str, value: Any, sign: str) -> float:
-    """Check one numeric entry and return it as a float."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        hint = " (write numbers without quotes)" if isinstance(value, str) else ""
-        raise VehicleError(
-            file, where, f"expected a number, got {_describe(value)}{hint}"
-        )
-    try:
-        number = float(value)
-    except OverflowError:
-        raise VehicleError(file, where, "number is too large for a float") from None
-    if not math.isfinite(number):
-        raise VehicleError(file, where, f"must be finite, got {number!r}")
-    if sign == "positive" and not number > 0.0:
-        raise VehicleError(file, where, f"must be > 0, got {number!r}")
-    if sign == "nonnegative" and not number >= 0.0:
-        raise VehicleError(file, where, f"must be >= 0, got {number!r}")
-    return number
-
-
 def _check_keys(
     file: str,
     table: Mapping[Any, Any],
@@ -594,7 +536,7 @@ def _parse_mode(file: str, i: int, entry: Any) -> Mode:
         )
     _check_keys(file, entry, MODE_KEYS + MODE_BEYOND_KEYS, MODE_KEYS, where + ".")
     numbers = {
-        key: _number(file, f"{where}.{key}", entry[key], sign)
+        key: number(file, f"{where}.{key}", entry[key], sign, error=VehicleError)
         for key, sign in _MODE_SIGNS + _MODE_BEYOND_SIGNS
         if key in entry
     }
@@ -986,14 +928,15 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str, *,
     if not isinstance(source, str):
         raise VehicleError(file, "source", f"must be a string, got {_describe(source)}")
 
-    booster = {key: _number(file, key, data[key], sign) for key, sign in _BOOSTER_SIGNS}
+    booster = {key: number(file, key, data[key], sign, error=VehicleError)
+               for key, sign in _BOOSTER_SIGNS}
     aero = {
-        key: _number(file, key, data[key], sign)
+        key: number(file, key, data[key], sign, error=VehicleError)
         for key, sign in _AERO_SIGNS
         if key in data
     }
     beyond = {
-        key: _number(file, key, data[key], sign)
+        key: number(file, key, data[key], sign, error=VehicleError)
         for key, sign in _BEYOND_SIGNS
         if key in data
     }
@@ -1034,46 +977,6 @@ def vehicle_from_dict(data: Mapping[str, Any], file: str, *,
     return vehicle
 
 
-def _loads(text_bytes: bytes, file: str, error: type[VehicleError] = VehicleError
-           ) -> dict[str, Any]:
-    """Decode and parse TOML; every failure is ``error`` with field ``<toml>``."""
-    try:
-        text = text_bytes.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise error(file, "<toml>", f"file is not valid UTF-8: {exc}") from None
-    text = text.removeprefix("\ufeff")  # a UTF-8 byte-order mark, as editors write
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise error(file, "<toml>", f"TOML syntax error: {exc}") from None
-    except RecursionError:
-        raise error(file, "<toml>", "TOML nesting is too deep") from None
-    except ValueError as exc:  # e.g. integers longer than Python's digit limit
-        raise error(file, "<toml>", f"cannot parse TOML: {exc}") from None
-
-
-def _read_file(path: str | os.PathLike[str],
-               error: type[VehicleError] = VehicleError) -> tuple[str, bytes]:
-    """``(file name, its bytes)``; every failure is ``error`` with field ``<file>``.
-
-    Vehicle, controller and profile files are read alike.
-    """
-    file = os.fspath(path)
-    file = file if isinstance(file, str) else os.fsdecode(file)
-    try:
-        with open(file, "rb") as handle:
-            return file, handle.read()
-    except FileNotFoundError:
-        raise error(file, "<file>", "file not found") from None
-    except IsADirectoryError:
-        raise error(file, "<file>", "is a directory, not a file") from None
-    except OSError as exc:
-        reason = exc.strerror or type(exc).__name__
-        raise error(file, "<file>", f"cannot read file: {reason}") from None
-    except ValueError as exc:  # e.g. embedded NUL byte in the path
-        raise error(file, "<file>", f"cannot open file: {exc}") from None
-
-
 def load_vehicle(path: str | os.PathLike[str]) -> Vehicle:
     """Read and validate a vehicle TOML file.
 
@@ -1098,8 +1001,8 @@ def load_vehicle(path: str | os.PathLike[str]) -> Vehicle:
     VehicleWarning
         For degenerate but legal data.
     """
-    file, raw = _read_file(path)
-    return vehicle_from_dict(_loads(raw, file), file)
+    file, raw = read_file(path, VehicleError)
+    return vehicle_from_dict(loads(raw, file, VehicleError), file)
 
 
 def builtin_names() -> list[str]:
@@ -1144,4 +1047,4 @@ def builtin_vehicle(name: str = "example") -> Vehicle:
     from booster_sym._base.shipped import shipped_bytes
 
     _, raw = shipped_bytes("vehicles", name)
-    return vehicle_from_dict(_loads(raw, label), label)
+    return vehicle_from_dict(loads(raw, label, VehicleError), label)

@@ -250,6 +250,45 @@ class BoosterModel:
         out._values, out.batch, out.size = self._values, self.batch, self.size
         return out
 
+    def with_values(self, changes: Mapping[str, Any], name: str | None = None
+                    ) -> BoosterModel:
+        """The same level, input, output and assumptions with some values changed.
+
+        The one way a stage changes a vehicle's numbers (a controller's
+        ``SR_rd`` replacing the vehicle's, effective slopes): the result no
+        longer is the vehicle file's, so its :attr:`vehicle` is None.
+
+        Parameters
+        ----------
+        changes : mapping of str to float or array
+            Glossary name -> new value (per row for a batch); names of this
+            model's values only.
+        name : str, optional
+            The new model's name (default this one's).
+
+        Returns
+        -------
+        BoosterModel
+
+        Raises
+        ------
+        KeyError
+            A name that is not one of this model's values.
+        """
+        unknown = set(changes) - set(self._values)
+        if unknown:
+            raise KeyError(f"not values of this model: {sorted(unknown)}")
+        out = BoosterModel.__new__(BoosterModel)
+        out._setup(self.level, self.input, self.assumptions, self.output)
+        out.vehicle, out.n_modes = None, self.n_modes
+        out.name = self.name if name is None else name
+        values = dict(self._values)
+        for k, v in changes.items():
+            values[k] = float(v) if not self.batch else np.broadcast_to(
+                np.asarray(v, dtype=float), (self.size,)).copy()
+        out._values, out.batch, out.size = values, self.batch, self.size
+        return out
+
     @property
     def label(self) -> str:
         """The level in words: ``"full"``, ``"aero alone"``, ``"simplified"``..."""

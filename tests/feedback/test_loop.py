@@ -13,11 +13,17 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
-from helpers import random_values, worst_relative
+from helpers import (
+    LEAD,
+    LOWPASS,
+    NOTCH,
+    control_open_loop,
+    nozzle,
+    random_values,
+    worst_relative,
+)
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from reference_zeros import reference_zeros_B1
@@ -27,22 +33,11 @@ from booster_sym.feedback.closedloop import closed_loop_poles
 from booster_sym.feedback.loop import Loop
 from booster_sym.feedback.verdicts import (
     analyze_loop,
-    departure,
-    gain_locus,
-    mode_poles,
 )
 from booster_sym.inputs.controller import Actuator, Controller, Rational
 from booster_sym.inputs.vehicle import builtin_vehicle
 
 EXAMPLE = builtin_vehicle()
-LEAD = Rational((1 / 25.0, 1.0), (1 / 60.0, 1.0))           # c1: unit DC gain
-NOTCH = Rational((1 / 900.0, 2 * 0.1 / 30.0, 1.0), (1 / 400.0, 2 * 0.7 / 20.0, 1.0))
-LOWPASS = Rational((1.0,), (1 / 625.0, 2 * 0.5 / 25.0, 1.0))
-
-
-def nozzle(m: BoosterModel) -> Actuator:
-    return Actuator("second_order", omega=float(m.constant("omega_n")),
-                    zeta=float(m.constant("zeta_n")))
 
 
 @pytest.mark.parametrize("level", ["simplified", "approximate", "full"])
@@ -89,16 +84,6 @@ def test_rf_with_compensation_is_the_fig2_sum() -> None:
     assert np.max(np.abs(loop.rf(p) - want) / np.abs(want)) <= 1e-12
 
 
-def _control_loop(m: BoosterModel, c: Controller):
-    """The open loop from the exported (RF)_b and python-control units."""
-    import control
-
-    rf = m.to_control()
-    units = [control.tf(list(u.num), list(u.den)) for u in
-             (c.c2, c.delay_rational(), c.actuator.rational())]
-    return c.S_oc * units[0] * units[1] * units[2] * rf
-
-
 @pytest.mark.parametrize("S_oc", [-0.5, -2.0])
 @pytest.mark.parametrize("c2", [Rational(), LOWPASS, NOTCH])
 def test_closed_loop_is_pythons_control_feedback(S_oc, c2) -> None:
@@ -107,7 +92,7 @@ def test_closed_loop_is_pythons_control_feedback(S_oc, c2) -> None:
     m = BoosterModel(EXAMPLE)
     c = Controller(S_oc=S_oc, c2=c2, actuator=nozzle(m), delay=0.01, pade_order=2)
     ours = Loop(m, c).closed_loop_poles()
-    theirs = control.feedback(_control_loop(m, c), 1).poles()
+    theirs = control.feedback(control_open_loop(m, c), 1).poles()
     assert len(ours) == len(theirs)
     assert worst_relative(ours, theirs) <= 1e-6
 
@@ -158,95 +143,6 @@ def test_SR_rd_of_the_controller_replaces_the_vehicles() -> None:
 
 # ----------------------------------------------------------------------
 # verdicts
-
-
-def _loop(level="simplified", S_oc=-0.5, **kw) -> Loop:
-    m = BoosterModel(EXAMPLE, level)
-    kw.setdefault("actuator", nozzle(m))
-    return Loop(m, Controller(S_oc=S_oc, **kw))
-
-
-@pytest.mark.parametrize("S_oc", [-0.5, -2.0])
-@pytest.mark.parametrize("level", ["simplified", "full"])
-def test_gain_margins_put_a_root_on_the_axis(S_oc, level) -> None:
-    loop = _loop(level, S_oc)
-    a = analyze_loop(loop)
-    checks = [(v.gain_margin_db, v.phase_crossover) for v in a["modes"]]
-    checks.append((a["rigid"].gain_margin_db, a["rigid"].phase_crossover))
-    checks = [(g, w) for g, w in checks if g is not None]
-    assert checks
-    for g, w in checks:
-        roots = loop.closed_loop_poles(S_oc * 10 ** (g / 20))
-        assert np.min(np.abs(roots - 1j * w)) <= 1e-6 * w
-
-
-def _direct_search(loop: Loop, lo: float, hi: float):
-    """|L| = 1 crossings and the peak on a fine uniform grid (python-control)."""
-
-    G = _control_loop(loop.model, loop.controller)
-    w = np.linspace(lo, hi, 200_001)[1:]
-    h = np.asarray(G(1j * w))
-    peak = float(np.max(np.abs(h)))
-    i = np.nonzero(np.diff(np.sign(np.abs(h) - 1)))[0]
-    pms = [abs(math.remainder(180 + math.degrees(np.angle(h[k])), 360)) for k in i]
-    return peak, pms
-
-
-@pytest.mark.parametrize("S_oc", [-0.5, -2.0])
-def test_mode_verdicts_against_a_direct_search(S_oc) -> None:
-    loop = _loop("simplified", S_oc)
-    a = analyze_loop(loop)
-    for v in a["modes"]:
-        peak, pms = _direct_search(loop, *v.band)
-        assert math.isclose(20 * math.log10(peak), v.peak_gain_db, abs_tol=0.05)
-        assert v.stabilization == ("gain" if peak < 1 else "phase")
-        if v.stabilization == "phase":
-            assert len(pms) == len(v.unit_crossings)
-            assert abs(min(pms) - abs(v.phase_margin_deg)) <= 0.5
-            # negative exactly where the mode's closed-loop pole is unstable
-            assert (v.phase_margin_deg < 0) == (v.closed_loop_pole.real > 0)
-    rigid = a["rigid"]
-    _, pms = _direct_search(loop, 1e-3, rigid.band[1])
-    assert abs(pms[-1] - abs(rigid.phase_margin_deg)) <= 0.5
-
-
-def test_stability_agrees_with_the_nyquist_count() -> None:
-    for level in ("simplified", "full"):
-        for S in (-0.3, -0.5, -2.0, 0.5):
-            a = analyze_loop(_loop(level, S))
-            ny = a["nyquist"]
-            Z = int(np.sum(a["closed_loop_poles"].real > 0))
-            assert ny.converged and ny.closed_loop_rhp_roots == Z
-            assert a["stable"] == (Z == 0)
-
-
-def test_departure_angle_against_the_roots_at_a_tiny_gain() -> None:
-    loop = _loop("simplified", -0.5, c2=LOWPASS)
-    eps = 1e-6
-    roots = loop.closed_loop_poles(-0.5 * eps)
-    for p in mode_poles(loop):
-        r, req, dep = departure(loop, complex(p))
-        moved = roots[np.argmin(np.abs(roots - p))] - p
-        assert abs(math.remainder(math.degrees(np.angle(moved)) - dep, 360)) <= 0.5
-        # moved ~ -eps r c2(p): the residue is that of the whole loop
-        want = -eps * r * complex(LOWPASS(p))
-        assert abs(moved - want) <= 1e-3 * abs(want)
-        # a c2 with exactly the required phase sends the root straight left
-        assert abs(math.remainder(dep - (180.0 - req + math.degrees(
-            np.angle(complex(LOWPASS(p))))), 360)) <= 1e-6
-
-
-def test_gain_locus_starts_at_the_open_loop_poles() -> None:
-    loop = _loop("simplified", -0.5)
-    gains, branches = gain_locus(loop, -1.0, 0.0, points=21)
-    assert gains[0] == -1.0 and gains[-1] == 0.0 and np.all(np.diff(gains) > 0)
-    end = branches[-1][np.isfinite(branches[-1])]
-    assert worst_relative(end[np.abs(end) > 1e-3],
-                          [x for x in loop.open_loop_poles() if abs(x) > 1e-3]) <= 1e-6
-    for j, g in enumerate(gains[::7]):
-        k = list(gains).index(g)
-        assert worst_relative(branches[k], loop.closed_loop_poles(g)) <= 1e-9
-        del j
 
 
 def test_successive_factorization_with_compensation() -> None:
@@ -347,21 +243,6 @@ def test_nozzle_coupling_destabilizes_the_examples_second_mode() -> None:
                   .closed_loop_poles().real < 0)
     assumed = full.with_level("full", assumptions=("nozzle-coupling",))
     assert np.all(Loop(assumed, Controller(S_oc=-1.0)).closed_loop_poles().real < 0)
-
-
-def test_arrival_angles_against_the_roots_at_a_large_gain() -> None:
-    """At a gain 1e7 times S_oc the roots near each simple upper zero lie in
-    the direction of its arrival angle (the roots themselves: a second route)."""
-    from booster_sym.feedback.verdicts import arrival
-
-    loop = _loop("simplified", -0.5, c2=LOWPASS)
-    roots = loop.closed_loop_poles(-0.5 * 1e7)
-    for z in loop.open_loop_zeros():
-        if z.imag <= 0:
-            continue
-        near = roots[np.argmin(np.abs(roots - z))]
-        seen = math.degrees(np.angle(near - z))
-        assert abs(math.remainder(seen - arrival(loop, complex(z)), 360)) <= 1.0
 
 
 EDGE_FILES = ["S_theta_I_E_zero", "S_theta_zero", "abar_zero", "abar_zero_two_modes",

@@ -7,6 +7,8 @@ and row-by-row evaluation of a batch.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 from helpers import random_values, reference_params
@@ -210,3 +212,92 @@ def test_exports_import_no_sympy(tmp_path):
                            text=True, check=True, env=env) for _ in range(2)]
     assert runs[0].stdout.strip() == "True"   # cold cache: derived once
     assert runs[1].stdout.strip() == "False"  # warm: numbers only
+
+
+# ----------------------------------------------------------------------
+# as_model: the one coercer
+
+
+def test_as_model_returns_a_model_itself_and_builds_the_others() -> None:
+    from booster_sym.numeric.model import as_model
+
+    v = builtin_vehicle()
+    m = BoosterModel(v, "approximate")
+    assert as_model(m) is m
+    assert as_model(m, form="approx") is m
+    assert as_model(v).level == "simplified"
+    assert as_model(v, "full").level == "full"
+    assert as_model(v, form="approx").level == "approximate"
+    from_dict = as_model(v.values(), form="approx")
+    assert from_dict.level == "approximate" and from_dict.values() == m.values()
+
+
+def test_as_model_refusals_name_the_caller() -> None:
+    from booster_sym.numeric.model import as_model
+
+    v = builtin_vehicle()
+    with pytest.raises(ValueError, match="f: form 'exact' conflicts"):
+        as_model(BoosterModel(v, "approximate"), form="exact", what="f")
+    with pytest.raises(ValueError, match="f: form must be one of"):
+        as_model(v, form="nope", what="f")
+    batch = BoosterModel.from_arrays(v.values(), v.n_modes)
+    assert as_model(batch) is batch
+    with pytest.raises(ValueError, match=r"f is per vehicle: take model.row\(k\)"):
+        as_model(batch, what="f", single=True)
+    with pytest.raises(ValueError, match="works at the simplified or approximate"):
+        as_model(v, "full", what="f", levels=("simplified", "approximate"))
+    with pytest.raises(TypeError, match="f needs a BoosterModel, got Vehicle"):
+        as_model(v, what="f", accept=("model",))
+    with pytest.raises(TypeError, match="got int"):
+        as_model(3)
+    full_other = BoosterModel(v, "full", "delta_a")
+    with pytest.raises(ValueError, match="delta -> delta_c2"):
+        as_model(full_other, what="f", full_io=("delta", "delta_c2"))
+    assert as_model(BoosterModel(v, "full"), full_io=("delta", "delta_c2")).level \
+        == "full"
+
+
+def test_as_model_deprecations_point_at_the_caller() -> None:
+    from booster_sym.numeric.model import as_model
+
+    v = builtin_vehicle()
+
+    def api(source):
+        return as_model(source, what="api", deprecated=("mapping",))
+
+    with pytest.warns(DeprecationWarning, match="api: passing a values dict") as rec:
+        api(v.values())
+    assert rec[0].filename == __file__
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        api(v)  # a Vehicle is not deprecated here
+
+
+def test_model_values_of_every_kind() -> None:
+    from booster_sym.numeric.model import model_values
+
+    v = builtin_vehicle()
+    want = {k: float(x) for k, x in v.values().items()}
+    assert model_values(v) == want
+    assert model_values(BoosterModel(v)) == want
+    assert model_values(dict(v.values())) == want
+
+
+def test_with_values_changes_only_what_it_is_given() -> None:
+    v = builtin_vehicle()
+    m = BoosterModel(v, "full", "delta_a", assumptions=("aero",))
+    w = m.with_values({"SR_rd": 0.5})
+    assert (w.level, w.input, w.assumptions, w.output) == \
+        (m.level, m.input, m.assumptions, m.output)
+    assert w.vehicle is None and w.name == m.name
+    want = dict(m.values(), SR_rd=0.5)
+    assert w.values() == want and m.values()["SR_rd"] == v.SR_rd
+    # the same model as built from the changed values
+    ref = BoosterModel.from_values(want, "full", "delta_a", ("aero",))
+    p = np.array([0.3 + 2j, 11j])
+    assert np.array_equal(w(p), ref(p))
+    batch = BoosterModel.from_arrays(v.values(), v.n_modes)
+    wb = batch.with_values({"SR_rd": [0.1]}, name="b")
+    assert wb.batch and wb.name == "b" and wb.values()["SR_rd"].tolist() == [0.1]
+    with pytest.raises(KeyError, match="SR_RD"):
+        m.with_values({"SR_RD": 1.0})
