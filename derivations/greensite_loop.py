@@ -70,7 +70,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from booster_sym import BoosterModel
-from booster_sym.feedback.closedloop import Compensator, closed_loop_poles
+from booster_sym.feedback.closedloop import closed_loop_poles  # noqa: E402
 from booster_sym.feedback.loop import Loop as BoosterLoop
 from booster_sym.inputs.controller import Actuator, Controller, Rational
 from booster_sym.inputs.greensite import (
@@ -556,7 +556,7 @@ def shipped_closed_loop_poles(t: float, loop: Loop = Loop(delay=False),
     S_oc = -loop.gain * loop.gain_sign * float(np.interp(t, ap["t"], ap["K_theta"]))
     W = float(np.interp(t, ap["t"], ap["LP_omega"]))
     num, den = bending_filter(W, loop.filter)
-    c2 = Compensator(tuple(num[::-1]), tuple(den[::-1]))   # constant first
+    c2 = Rational(tuple(float(x) for x in num), tuple(float(x) for x in den))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         m = BoosterModel(booster_vehicle(t, assumptions, loop))

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["linear_assignment"]
+__all__ = ["linear_assignment", "pair_up"]
 
 
 def linear_assignment(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -73,3 +73,31 @@ def linear_assignment(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         if owner[j]:
             cols[owner[j] - 1] = j - 1
     return np.arange(n), cols
+
+
+def pair_up(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The pairs of a rectangular matching at minimum total cost.
+
+    The one root matcher: the shorter side is matched whole, the longer side's
+    leftovers stay unpaired.
+
+    Parameters
+    ----------
+    cost : array_like of shape (n, m)
+        Finite costs (any ``n``, ``m``).
+
+    Returns
+    -------
+    rows, cols : numpy.ndarray
+        ``min(n, m)`` pairs: row ``rows[k]`` goes with column ``cols[k]``
+        (``rows`` ascending where ``n <= m``, ``cols`` ascending otherwise).
+    """
+    c = np.asarray(cost, dtype=float)
+    n, m = c.shape
+    if n == 0 or m == 0:
+        none = np.zeros(0, dtype=int)
+        return none, none
+    if n <= m:
+        return linear_assignment(c)
+    cols, rows = linear_assignment(c.T)
+    return rows, cols

@@ -8,11 +8,12 @@ the kind's extensions is a path; otherwise a shipped name.
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from importlib import resources
 from typing import Any
 
-__all__ = ["is_path", "shipped_bytes", "shipped_dir", "shipped_names"]
+__all__ = ["is_path", "shipped_bytes", "shipped_dir", "shipped_names", "ShippedKind"]
 
 
 def shipped_dir(kind: str) -> Any:
@@ -83,3 +84,105 @@ def is_path(arg: str, exts: Sequence[str] = (".toml",)) -> bool:
     bool
     """
     return os.path.exists(arg) or os.sep in arg or arg.endswith(tuple(exts))
+
+
+@dataclass(frozen=True)
+class ShippedKind:
+    """One kind of shipped file and how a name or a path becomes one of them.
+
+    Vehicles, controllers, dispersions and profiles are found alike
+    (:meth:`find`): an argument that is a path (:func:`is_path`) is loaded as
+    a file; otherwise a shipped name is parsed from the package's data; else
+    the error lists the shipped names.
+
+    Parameters
+    ----------
+    folder : str
+        The folder under ``booster_sym/data`` (``"controllers"``).
+    what : str
+        The kind in words, singular (``"controller"``), for the messages.
+    label : str
+        The file name a shipped one is known by, with ``{name}``
+        (``"<built-in controller:{name}>"``).
+    load : callable
+        ``load(path)``: a file of this kind.
+    parse : callable
+        ``parse(raw, ext, label)``: a shipped file's bytes.
+    error : callable
+        ``error(file, field, message)``: the exception to raise.
+    exts : tuple of str
+        The file suffixes of the kind.
+    plural : str, optional
+        The kind in words, plural (default ``what + "s"``).
+    """
+
+    folder: str
+    what: str
+    label: str
+    load: Callable[[str], Any]
+    parse: Callable[[bytes, str, str], Any]
+    error: Callable[[str, str, str], Exception]
+    exts: tuple[str, ...] = (".toml",)
+    plural: str = ""
+
+    def names(self) -> list[str]:
+        """The shipped names, sorted.
+
+        Returns
+        -------
+        list of str
+        """
+        return shipped_names(self.folder, self.exts)
+
+    def builtin(self, name: str) -> Any:
+        """The shipped file ``name``, parsed.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        object
+
+        Raises
+        ------
+        Exception
+            ``error(label, "<name>", ...)``, naming the closest shipped name.
+        """
+        from booster_sym._base.text import suggestion
+
+        label = self.label.format(name=name)
+        names = self.names()
+        found = shipped_bytes(self.folder, name, self.exts) if name in names else None
+        if found is None:
+            raise self.error(label, "<name>", f"no built-in {self.what} {name!r}"
+                             + suggestion(str(name), names, "available"))
+        ext, raw = found
+        return self.parse(raw, ext, label)
+
+    def find(self, arg: str) -> Any:
+        """A file of the kind, or the shipped one named ``arg``.
+
+        Parameters
+        ----------
+        arg : str
+            A path; where no such file exists and ``arg`` names a shipped
+            file, that one.
+
+        Returns
+        -------
+        object
+
+        Raises
+        ------
+        Exception
+            ``error(arg, "<file>", "file not found (built-in ...: ...)")``.
+        """
+        if is_path(arg, self.exts):
+            return self.load(arg)
+        if arg in self.names():
+            return self.builtin(arg)
+        plural = self.plural or self.what + "s"
+        raise self.error(arg, "<file>", f"file not found (built-in {plural}: "
+                         + ", ".join(self.names()) + ")")

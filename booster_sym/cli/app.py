@@ -265,13 +265,10 @@ def _vehicle(path):
     ``None`` is the built-in example; a name of a shipped vehicle that is not
     a file (``greensite_t072``, ``example_shapes``) is that vehicle.
     """
-    from booster_sym._base.shipped import is_path
-    from booster_sym.inputs.vehicle import builtin_names, builtin_vehicle, load_vehicle
+    from booster_sym.inputs.vehicle import builtin_vehicle, find_vehicle
 
-    if path is not None and not is_path(str(path)) and str(path) in builtin_names():
-        return _with_warnings(lambda: builtin_vehicle(str(path)))
     return _with_warnings(lambda: builtin_vehicle() if path is None
-                          else load_vehicle(path))
+                          else find_vehicle(str(path)))
 
 
 _PRINTED: set = set()

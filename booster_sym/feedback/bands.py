@@ -54,6 +54,22 @@ def bisect_rows(g, rows: np.ndarray, a: np.ndarray, b: np.ndarray,
     with a bisection step where the secant leaves the bracket; the bracket
     always holds the sign change. An entry stops when its bracket is a few
     ulps wide or two successive iterates agree to rounding.
+
+    Parameters
+    ----------
+    g : callable
+        ``g(rows, x)``: one value per entry (the rows it belongs to, points).
+    rows : numpy.ndarray
+        The row of each entry.
+    a, b : numpy.ndarray
+        The brackets; ``g`` changes sign between them.
+    steps : int, default 80
+        At most this many iterations.
+
+    Returns
+    -------
+    numpy.ndarray
+        The sign change of each entry.
     """
     a, b = a.copy(), b.copy()
     fa, fb = g(rows, a), g(rows, b)

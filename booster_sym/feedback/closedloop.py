@@ -48,52 +48,57 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
 from booster_sym._base.levels import ALL_ASSUMPTIONS
 from booster_sym.feedback.loop import LOOP_IO
 from booster_sym.feedback.nyquist import _GAIN_LIMIT, NyquistCount, nyquist_count
+from booster_sym.inputs.controller import Rational
 from booster_sym.numeric.model import AERO_KEYS, BoosterModel, Model, as_model
 
 __all__ = ["Compensator", "NyquistCount", "closed_loop_poles", "open_loop",
            "open_loop_poles", "margins", "nyquist", "nyquist_count",
            "second_order_low_pass"]
 
-@dataclass(frozen=True)
-class Compensator:
-    """``(PF)_c2 = N(p)/D(p)``; coefficients constant first, degree <= 2.
 
-    Attributes
+def Compensator(num: Sequence[float] = (1.0,), den: Sequence[float] = (1.0,)
+                ) -> Rational:
+    """``(PF)_c2 = N(p)/D(p)`` from coefficients *constant first* (deprecated).
+
+    The one rational type is :class:`~booster_sym.inputs.controller.Rational`
+    (coefficients highest power first); this builds one from the older
+    constant-first form, with a :class:`DeprecationWarning`.
+
+    Parameters
     ----------
-    num : tuple of float
-        Coefficients of ``N(p)``, constant first (the coefficient of ``p^k``
-        in s^k); default ``(1.0,)``.
-    den : tuple of float
-        Coefficients of ``D(p)``, constant first, not all zero; default
-        ``(1.0,)``.
+    num, den : sequence of float
+        Coefficients of ``N(p)`` and ``D(p)``, constant first, degree <= 2;
+        ``den`` not all zero.
+
+    Returns
+    -------
+    Rational
 
     Raises
     ------
     ValueError
         If either polynomial has degree above 2, or the denominator is zero.
     """
+    import warnings
 
-    num: tuple[float, ...] = (1.0,)
-    den: tuple[float, ...] = (1.0,)
-
-    def __post_init__(self) -> None:
-        if len(self.num) > 3 or len(self.den) > 3 or not any(self.den):
-            raise ValueError("compensator polynomials must have degree <= 2 and a "
-                             "non-zero denominator")
-
-    def __call__(self, pv: complex) -> complex:
-        """``N(pv)/D(pv)``, at a point or elementwise over an array of points."""
-        return (np.polyval(self.num[::-1], pv) / np.polyval(self.den[::-1], pv))
+    if len(num) > 3 or len(den) > 3 or not any(den):
+        raise ValueError("compensator polynomials must have degree <= 2 and a "
+                         "non-zero denominator")
+    warnings.warn("Compensator(num, den) (constant first) is deprecated: use "
+                  "booster_sym.inputs.controller.Rational (highest power first)",
+                  DeprecationWarning, stacklevel=2)
+    n = np.trim_zeros(np.asarray(num, dtype=float)[::-1], "f")
+    d = np.trim_zeros(np.asarray(den, dtype=float)[::-1], "f")
+    return Rational(tuple(n) or (0.0,), tuple(d))
 
 
-def second_order_low_pass(omega: float, zeta: float = 0.5) -> Compensator:
+def second_order_low_pass(omega: float, zeta: float = 0.5) -> Rational:
     """``1/(1 + 2 zeta p/omega + p^2/omega^2)``, the low pass of Fig. 6.
 
     Parameters
@@ -105,7 +110,7 @@ def second_order_low_pass(omega: float, zeta: float = 0.5) -> Compensator:
 
     Returns
     -------
-    Compensator
+    Rational
         Unit gain at ``p = 0``.
 
     Raises
@@ -115,16 +120,16 @@ def second_order_low_pass(omega: float, zeta: float = 0.5) -> Compensator:
     """
     if omega <= 0 or zeta < 0:
         raise ValueError("omega must be > 0 and zeta >= 0")
-    return Compensator((1.0,), (1.0, 2 * zeta / omega, 1 / omega**2))
+    return Rational((1.0,), (1 / omega**2, 2 * zeta / omega, 1.0))
 
 
 _ACTUATORS = ("vehicle", "nozzle", "lag")
 
 
-def _controller(m: BoosterModel, S_oc: float, c2: Compensator | None,
+def _controller(m: BoosterModel, S_oc: float, c2: Rational | None,
                 actuator: str):
     """The :class:`~.inputs.controller.Controller` these arguments describe."""
-    from booster_sym.inputs.controller import Actuator, Controller, Rational
+    from booster_sym.inputs.controller import Actuator, Controller
 
     if actuator not in _ACTUATORS:
         raise ValueError(f"actuator must be one of {_ACTUATORS}, got {actuator!r}")
@@ -132,14 +137,10 @@ def _controller(m: BoosterModel, S_oc: float, c2: Compensator | None,
     act = {"vehicle": Actuator(),
            "nozzle": Actuator("second_order", omega=wn, zeta=zn),
            "lag": Actuator("lag", tau=2 * zn / wn)}[actuator]
-    c2 = c2 or Compensator()
-    num = np.trim_zeros(np.asarray(c2.num, dtype=float)[::-1], "f")
-    den = np.trim_zeros(np.asarray(c2.den, dtype=float)[::-1], "f")
-    return Controller(S_oc=float(S_oc), actuator=act,
-                      c2=Rational(tuple(num) or (0.0,), tuple(den)))
+    return Controller(S_oc=float(S_oc), actuator=act, c2=c2 or Rational())
 
 
-def _loop(model: Model, S_oc: float, c2: Compensator | None, actuator: str,
+def _loop(model: Model, S_oc: float, c2: Rational | None, actuator: str,
           form: str | None):
     from booster_sym.feedback.loop import Loop
 
@@ -149,7 +150,7 @@ def _loop(model: Model, S_oc: float, c2: Compensator | None, actuator: str,
 
 
 def open_loop(model: Model, pv: complex | np.ndarray, S_oc: float = 1.0,
-              c2: Compensator | None = None, actuator: str = "vehicle",
+              c2: Rational | None = None, actuator: str = "vehicle",
               form: str | None = None) -> complex | np.ndarray:
     """``(PF)_bcs`` at ``p = pv`` (a point or an array of points).
 
@@ -162,7 +163,7 @@ def open_loop(model: Model, pv: complex | np.ndarray, S_oc: float = 1.0,
         Value(s) of the Laplace variable ``p`` (1/s), e.g. ``1j * omega``.
     S_oc : float, default 1.0
         Orientation-loop sensitivity (the loop gain).
-    c2 : Compensator, optional
+    c2 : Rational, optional
         Forward compensation ``(PF)_c2``; default 1.
     actuator : {"vehicle", "nozzle", "lag"}, default "vehicle"
         ``(PF)_n`` (:class:`booster_sym.feedback.loop.Loop`): the level's own, the
@@ -179,7 +180,7 @@ def open_loop(model: Model, pv: complex | np.ndarray, S_oc: float = 1.0,
     return _loop(model, S_oc, c2, actuator, form).open_loop(pv)
 
 
-def open_loop_poles(model: Model, c2: Compensator | None = None,
+def open_loop_poles(model: Model, c2: Rational | None = None,
                     actuator: str = "vehicle", form: str | None = None
                     ) -> np.ndarray:
     """The poles of ``(PF)_bcs``: booster, compensator, then actuator poles.
@@ -188,7 +189,7 @@ def open_loop_poles(model: Model, c2: Compensator | None = None,
     ----------
     model : BoosterModel or mapping
         The vehicle at any level, or its value dict (simplified level).
-    c2 : Compensator, optional
+    c2 : Rational, optional
         Forward compensation ``(PF)_c2``; default 1 (no poles).
     actuator : {"vehicle", "nozzle", "lag"}, default "vehicle"
         As for :func:`open_loop`.
@@ -206,7 +207,7 @@ def open_loop_poles(model: Model, c2: Compensator | None = None,
 
 
 def closed_loop_poles(model: Model, S_oc: float,
-                      c2: Compensator | None = None, actuator: str = "vehicle",
+                      c2: Rational | None = None, actuator: str = "vehicle",
                       form: str | None = None) -> np.ndarray:
     """Characteristic roots of the closed booster control loop.
 
@@ -221,7 +222,7 @@ def closed_loop_poles(model: Model, S_oc: float,
         ``delta_c2``), or its value dict (simplified level).
     S_oc : float
         Orientation-loop sensitivity (the loop gain).
-    c2 : Compensator, optional
+    c2 : Rational, optional
         Forward compensation ``(PF)_c2``; default 1.
     actuator : {"vehicle", "nozzle", "lag"}, default "vehicle"
         As for :func:`open_loop`.
@@ -240,7 +241,7 @@ def closed_loop_poles(model: Model, S_oc: float,
 # Nyquist
 
 
-def nyquist(model: Model, S_oc: float, c2: Compensator | None = None,
+def nyquist(model: Model, S_oc: float, c2: Rational | None = None,
             actuator: str = "vehicle", form: str | None = None) -> NyquistCount:
     """Count the encirclements of ``-1`` by ``(PF)_bcs`` on the D-contour.
 
@@ -273,7 +274,7 @@ def nyquist(model: Model, S_oc: float, c2: Compensator | None = None,
         ``delta_c2``), or its value dict (simplified level).
     S_oc : float
         Orientation-loop sensitivity (the loop gain).
-    c2 : Compensator, optional
+    c2 : Rational, optional
         Forward compensation ``(PF)_c2``; default 1.
     actuator : {"vehicle", "nozzle", "lag"}, default "vehicle"
         As for :func:`open_loop`.
@@ -304,7 +305,7 @@ def _has_aerodynamics(m: BoosterModel) -> bool:
 
 
 def margins(model: Model, S_oc: float,
-            c2: Compensator | None = None, actuator: str = "vehicle",
+            c2: Rational | None = None, actuator: str = "vehicle",
             omega: Sequence[float] | None = None, form: str | None = None) -> dict:
     """The stability verdict of the loop at the model's level, and its margins.
 
@@ -329,7 +330,7 @@ def margins(model: Model, S_oc: float,
         (simplified level).
     S_oc : float
         Orientation-loop sensitivity (the loop gain).
-    c2 : Compensator, optional
+    c2 : Rational, optional
         Forward compensation ``(PF)_c2``; default 1.
     actuator : {"vehicle", "nozzle", "lag"}, default "vehicle"
         As for :func:`open_loop`.

@@ -105,7 +105,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from booster_sym._base.assign import linear_assignment
+from booster_sym._base.assign import pair_up
 from booster_sym.feedback.loop import Loop
 from booster_sym.inputs.controller import UNITY, Controller, Rational
 from booster_sym.numeric.model import BoosterModel
@@ -430,12 +430,7 @@ def _match(exact: np.ndarray, approx: np.ndarray, floor: float
     if len(e) == 0 or len(a) == 0:
         return none, none, np.arange(len(e)), np.arange(len(a))
     cost = np.abs(e[:, None] - a[None, :]) / np.maximum(np.abs(e[:, None]), floor)
-    if len(e) <= len(a):
-        _, cols = linear_assignment(cost)
-        rows = np.arange(len(e))
-    else:
-        _, rows = linear_assignment(cost.T)
-        cols = np.arange(len(a))
+    rows, cols = pair_up(cost)
     return (rows, cols, np.setdiff1d(np.arange(len(e)), rows),
             np.setdiff1d(np.arange(len(a)), cols))
 

@@ -50,6 +50,7 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym._base.shipped import ShippedKind
 from booster_sym.inputs.validate import loads, number, read_file
 from booster_sym.inputs.vehicle import (
     VehicleError,
@@ -594,6 +595,15 @@ def controller_toml(controller: Controller, comment: str = "") -> str:
     return head + tomli_w.dumps(controller.to_dict())
 
 
+_SHIPPED = ShippedKind(
+    "controllers", "controller", "<built-in controller:{name}>",
+    load=lambda path: load_controller(path),
+    parse=lambda raw, ext, label: controller_from_dict(
+        loads(raw, label, ControllerError), label),
+    error=ControllerError)
+"""The shipped controllers (``booster_sym/data/controllers``)."""
+
+
 def builtin_controller_names() -> list[str]:
     """Names of the controllers shipped in ``booster_sym/data/controllers``.
 
@@ -601,9 +611,7 @@ def builtin_controller_names() -> list[str]:
     -------
     list of str
     """
-    from booster_sym._base.shipped import shipped_names
-
-    return shipped_names("controllers")
+    return _SHIPPED.names()
 
 
 def builtin_controller(name: str) -> Controller:
@@ -622,15 +630,7 @@ def builtin_controller(name: str) -> Controller:
     ControllerError
         No such controller (field ``<name>``).
     """
-    label = f"<built-in controller:{name}>"
-    names = builtin_controller_names()
-    if name not in names:
-        raise _err(label, "<name>", f"no built-in controller {name!r}"
-                   + _suggestion(str(name), names, "available"))
-    from booster_sym._base.shipped import shipped_bytes
-
-    _, raw = shipped_bytes("controllers", name)
-    return controller_from_dict(loads(raw, label, ControllerError), label)
+    return _SHIPPED.builtin(name)
 
 
 def find_controller(arg: str) -> Controller:
@@ -651,11 +651,4 @@ def find_controller(arg: str) -> Controller:
     ControllerError
         Neither a file nor a shipped name (the shipped names are listed).
     """
-    from booster_sym._base.shipped import is_path
-
-    if is_path(arg):
-        return load_controller(arg)
-    if arg in builtin_controller_names():
-        return builtin_controller(arg)
-    raise _err(arg, "<file>", "file not found (built-in controllers: "
-               + ", ".join(builtin_controller_names()) + ")")
+    return _SHIPPED.find(arg)

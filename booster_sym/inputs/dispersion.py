@@ -46,7 +46,8 @@ from typing import Any
 
 import numpy as np
 
-from booster_sym.inputs.validate import number
+from booster_sym._base.shipped import ShippedKind
+from booster_sym.inputs.validate import loads, number, read_file
 from booster_sym.inputs.vehicle import (
     AERO_KEYS,
     BOOSTER_KEYS,
@@ -454,10 +455,17 @@ def load_dispersion(path: str | os.PathLike[str]) -> Dispersion:
     ------
     DispersionError
     """
-    from booster_sym.inputs.validate import loads, read_file
-
     file, raw = read_file(path, DispersionError)
     return dispersion_from_dict(loads(raw, file, DispersionError), file)
+
+
+_SHIPPED = ShippedKind(
+    "dispersions", "dispersion", "<built-in dispersions:{name}>",
+    load=lambda path: load_dispersion(path),
+    parse=lambda raw, ext, label: dispersion_from_dict(
+        loads(raw, label, DispersionError), label),
+    error=DispersionError)
+"""The shipped dispersion files (``booster_sym/data/dispersions``)."""
 
 
 def builtin_dispersion_names() -> list[str]:
@@ -467,9 +475,7 @@ def builtin_dispersion_names() -> list[str]:
     -------
     list of str
     """
-    from booster_sym._base.shipped import shipped_names
-
-    return shipped_names("dispersions")
+    return _SHIPPED.names()
 
 
 def find_dispersion(arg: str) -> Dispersion:
@@ -488,15 +494,4 @@ def find_dispersion(arg: str) -> Dispersion:
     DispersionError
         Neither a file nor a shipped name (the shipped names are listed).
     """
-    from booster_sym._base.shipped import is_path, shipped_bytes
-
-    if is_path(arg):
-        return load_dispersion(arg)
-    found = shipped_bytes("dispersions", arg)
-    if found is None:
-        raise DispersionError(arg, "<file>", "file not found (built-in dispersions: "
-                              + ", ".join(builtin_dispersion_names()) + ")")
-    from booster_sym.inputs.validate import loads
-
-    label = f"<built-in dispersions:{arg}>"
-    return dispersion_from_dict(loads(found[1], label, DispersionError), label)
+    return _SHIPPED.find(arg)

@@ -51,6 +51,7 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym._base.shipped import ShippedKind
 from booster_sym.inputs.validate import loads, read_file
 from booster_sym.inputs.vehicle import (
     AERO_KEYS,
@@ -421,6 +422,19 @@ def load_profile(path: str | os.PathLike[str]) -> Profile:
     return _parse_csv(text, file)
 
 
+def _parse_shipped(raw: bytes, ext: str, label: str) -> Profile:
+    if ext == ".toml":
+        return _parse_toml(raw, label)
+    return _parse_csv(raw.decode("utf-8"), label)
+
+
+_SHIPPED = ShippedKind(
+    "profiles", "profile", "<built-in profile:{name}>",
+    load=lambda path: load_profile(path), parse=_parse_shipped,
+    error=ProfileError, exts=(".csv", ".toml"))
+"""The shipped profiles (``booster_sym/data/profiles``)."""
+
+
 def builtin_profile_names() -> list[str]:
     """Names of the profiles shipped in ``booster_sym/data/profiles``.
 
@@ -428,9 +442,7 @@ def builtin_profile_names() -> list[str]:
     -------
     list of str
     """
-    from booster_sym._base.shipped import shipped_names
-
-    return shipped_names("profiles", (".csv", ".toml"))
+    return _SHIPPED.names()
 
 
 def find_profile(arg: str) -> Profile:
@@ -449,19 +461,7 @@ def find_profile(arg: str) -> Profile:
     ProfileError
         Neither a file nor a shipped name.
     """
-    from booster_sym._base.shipped import is_path, shipped_bytes
-
-    if is_path(arg, (".csv", ".toml")):
-        return load_profile(arg)
-    found = shipped_bytes("profiles", arg, (".csv", ".toml"))
-    if found is not None:
-        ext, raw = found
-        label = f"<built-in profile:{arg}>"
-        if ext == ".toml":
-            return _parse_toml(raw, label)
-        return _parse_csv(raw.decode("utf-8"), label)
-    raise _err(arg, "<file>", "file not found (built-in profiles: "
-               + ", ".join(builtin_profile_names()) + ")")
+    return _SHIPPED.find(arg)
 
 
 # ----------------------------------------------------------------------

@@ -68,6 +68,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from booster_sym._base.shipped import ShippedKind
 from booster_sym._base.text import one_line as _one_line
 from booster_sym._base.text import suggestion as _suggestion
 from booster_sym.inputs.validate import InputError, loads, number, read_file
@@ -87,6 +88,7 @@ __all__ = [
     "MODE_KEYS",
     "mode_key",
     "load_vehicle",
+    "find_vehicle",
     "vehicle_from_dict",
     "DomainBound",
     "DOMAIN",
@@ -1005,6 +1007,15 @@ def load_vehicle(path: str | os.PathLike[str]) -> Vehicle:
     return vehicle_from_dict(loads(raw, file, VehicleError), file)
 
 
+_SHIPPED = ShippedKind(
+    "vehicles", "vehicle", _BUILTIN_PREFIX + "{name}>",
+    load=lambda path: load_vehicle(path),
+    parse=lambda raw, ext, label: vehicle_from_dict(
+        loads(raw, label, VehicleError), label),
+    error=VehicleError)
+"""The shipped vehicles (``booster_sym/data/vehicles``)."""
+
+
 def builtin_names() -> list[str]:
     """Names of the vehicles shipped in ``booster_sym/data/vehicles``.
 
@@ -1013,9 +1024,7 @@ def builtin_names() -> list[str]:
     list of str
         Sorted file stems, e.g. ``["example", "rigid"]``.
     """
-    from booster_sym._base.shipped import shipped_names
-
-    return shipped_names("vehicles")
+    return _SHIPPED.names()
 
 
 def builtin_vehicle(name: str = "example") -> Vehicle:
@@ -1036,15 +1045,25 @@ def builtin_vehicle(name: str = "example") -> Vehicle:
     VehicleError
         If there is no built-in vehicle of that name (field ``<name>``).
     """
-    label = f"{_BUILTIN_PREFIX}{name}>"
-    names = builtin_names()
-    if name not in names:
-        raise VehicleError(
-            label,
-            "<name>",
-            f"no built-in vehicle {name!r}{_suggestion(str(name), names, 'available')}",
-        )
-    from booster_sym._base.shipped import shipped_bytes
+    return _SHIPPED.builtin(name)
 
-    _, raw = shipped_bytes("vehicles", name)
-    return vehicle_from_dict(loads(raw, label, VehicleError), label)
+
+def find_vehicle(arg: str) -> Vehicle:
+    """A vehicle file, or a shipped vehicle named ``arg`` (``greensite_t072``).
+
+    Parameters
+    ----------
+    arg : str
+        A path; where no such file exists and ``arg`` names a shipped
+        vehicle, that one.
+
+    Returns
+    -------
+    Vehicle
+
+    Raises
+    ------
+    VehicleError
+        Neither a file nor a shipped name (the shipped names are listed).
+    """
+    return _SHIPPED.find(arg)

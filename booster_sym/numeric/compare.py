@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym._base.assign import pair_up
 from booster_sym.numeric.fig2 import ModelWarning
 from booster_sym.numeric.model import BoosterModel, as_model
 
@@ -179,18 +180,16 @@ def match(ref: np.ndarray, other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
     Notes
     -----
-    The problem is rectangular in general, so scipy's
-    :func:`~scipy.optimize.linear_sum_assignment` is used (imported here:
-    compare is not on the fast command-line path).
+    The problem is rectangular in general:
+    :func:`booster_sym._base.assign.pair_up`, the pairs in the order of
+    ``ref`` (as :func:`scipy.optimize.linear_sum_assignment` gives them).
     """
-    from scipy.optimize import linear_sum_assignment
-
     ref, other = np.asarray(ref, complex), np.asarray(other, complex)
     if len(ref) == 0 or len(other) == 0:
         return np.array([], complex), np.array([], complex)
-    cost = np.abs(ref[:, None] - other[None, :])
-    r, c = linear_sum_assignment(cost)
-    return ref[r], other[c]
+    r, c = pair_up(np.abs(ref[:, None] - other[None, :]))
+    order = np.argsort(r)
+    return ref[r[order]], other[c[order]]
 
 
 def _mode_pole_error(poles: np.ndarray, full_poles: np.ndarray, f: complex

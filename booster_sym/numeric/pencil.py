@@ -125,7 +125,15 @@ Expr = dict[int, tuple[float, float, float]]
 
 
 class Pencil:
-    """Rows and columns of a degree-2 matrix polynomial, built block by block."""
+    """Rows and columns of a degree-2 matrix polynomial, built block by block.
+
+    Parameters
+    ----------
+    R : numpy.ndarray
+        The booster's Rosenbrock coefficients ``(3, N, N)`` (constant first),
+        or ``(K, 3, N, N)`` for a batch of equal structure; its first
+        ``N - 1`` rows (the dynamics) start the pencil.
+    """
 
     def __init__(self, R: np.ndarray) -> None:
         # R: (3, N, N), or (K, 3, N, N) for a batch of equal structure (the
@@ -138,12 +146,33 @@ class Pencil:
                               for j in range(self.n) if np.any(R[..., i, j])})
 
     def var(self) -> int:
-        """A new column (variable); its index."""
+        """A new column (variable).
+
+        Returns
+        -------
+        int
+            Its index.
+        """
         self.n += 1
         return self.n - 1
 
     def block(self, unit: Rational, signal: Expr, out: int | None = None) -> int:
-        """Append ``out = unit(signal)``; the output's column (new unless given)."""
+        """Append ``out = unit(signal)``, the unit realized in state space.
+
+        Parameters
+        ----------
+        unit : Rational or RationalBatch
+            The unit (a batch: arrays with a leading batch axis).
+        signal : Expr
+            Its input, a combination of the pencil's columns.
+        out : int, optional
+            The output's column (default a new one).
+
+        Returns
+        -------
+        int
+            The output's column.
+        """
         # a Rational, or a batch of them (arrays with a leading batch axis)
         A, B, C, D = unit.state_space()
         k = unit.order
@@ -169,7 +198,13 @@ class Pencil:
         return y
 
     def matrix(self) -> np.ndarray:
-        """The coefficients, ``(3, n, n)`` (or with the batch axes first)."""
+        """The coefficients.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(3, n, n)``, constant first (the batch axes first for a batch).
+        """
         if len(self.rows) != self.n:
             raise AssertionError(f"pencil is {len(self.rows)} x {self.n}")
         M = np.zeros(self.batch + (3, self.n, self.n))
@@ -198,7 +233,18 @@ def _sum(*exprs: Expr) -> Expr:
 
 
 def row_expr(row: np.ndarray) -> Expr:
-    """A Rosenbrock output row (shape (3, N), or (K, 3, N)) as an expression."""
+    """A Rosenbrock output row as an expression.
+
+    Parameters
+    ----------
+    row : numpy.ndarray
+        ``(3, N)``, or ``(K, 3, N)`` for a batch.
+
+    Returns
+    -------
+    Expr
+        ``{column: (c0, c1, c2)}`` of its non-zero columns.
+    """
     return {j: tuple(row[..., c, j] for c in range(3)) for j in range(row.shape[-1])
             if np.any(row[..., j])}
 
@@ -240,10 +286,22 @@ def b1_rosenbrock(model: BoosterModel, c1: Rational, c3: Rational,
 
 def gyro_rows(N: int, lam_ig: np.ndarray, lam_rg: np.ndarray
                ) -> tuple[np.ndarray, np.ndarray]:
-    """Attitude and rate rows (shape (3, N)) over ``(theta_bar, q_i.., delta)``.
+    """Attitude and rate rows over ``(theta_bar, q_i.., delta)``.
 
     ``theta_ig = theta_bar - sum lambda_ig q_i`` and ``theta_dot_rg = p
     (theta_bar - sum lambda_rg q_i)`` (A2-6), the modes' columns in order.
+
+    Parameters
+    ----------
+    N : int
+        Columns of the booster's Rosenbrock matrix (``n + 2``).
+    lam_ig, lam_rg : numpy.ndarray
+        The modes' gyro slopes, ``(n,)`` or ``(K, n)`` for a batch.
+
+    Returns
+    -------
+    att, rate : numpy.ndarray
+        ``(3, N)`` each (``(K, 3, N)`` for a batch), constant first.
     """
     lam_ig = np.asarray(lam_ig, dtype=float)   # (n,) or (K, n) for a batch
     att = np.zeros(lam_ig.shape[:-1] + (3, N))
@@ -256,7 +314,23 @@ def gyro_rows(N: int, lam_ig: np.ndarray, lam_rg: np.ndarray
 
 def compensated_output(P: Pencil, att: np.ndarray, rate: np.ndarray,
                         c1: Rational, c3: Rational, SR: float) -> Expr:
-    """``delta_c'' = c3 (attitude) + SR c1 (rate)``; the units' blocks go into ``P``."""
+    """``delta_c'' = c3 (attitude) + SR c1 (rate)``; the units' blocks go into ``P``.
+
+    Parameters
+    ----------
+    P : Pencil
+    att, rate : numpy.ndarray
+        The gyro rows (:func:`gyro_rows`).
+    c1, c3 : Rational or RationalBatch
+        Rate- and attitude-path compensation.
+    SR : float or numpy.ndarray
+        ``(SR)_rd``.
+
+    Returns
+    -------
+    Expr
+        ``delta_c''`` over the pencil's columns.
+    """
     a, r = row_expr(att), row_expr(rate)
     if not c3.is_unity:
         a = {P.block(c3, a): (1.0, 0.0, 0.0)}
@@ -306,7 +380,25 @@ def closed_loop_matrix(R: np.ndarray, att: np.ndarray, rate: np.ndarray,
 
 def output_matrix(R: np.ndarray, att: np.ndarray, rate: np.ndarray, c1: Rational,
                    c3: Rational, SR: float) -> np.ndarray:
-    """The Rosenbrock matrix of ``delta -> delta_c''`` with c1, c3: input last."""
+    """The Rosenbrock matrix of ``delta -> delta_c''`` with c1, c3: input last.
+
+    Parameters
+    ----------
+    R : numpy.ndarray
+        The booster's Rosenbrock coefficients (one vehicle or a batch).
+    att, rate : numpy.ndarray
+        The gyro rows (:func:`gyro_rows`).
+    c1, c3 : Rational or RationalBatch
+        Rate- and attitude-path compensation.
+    SR : float or numpy.ndarray
+        ``(SR)_rd``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(3, M, M)`` or ``(K, 3, M, M)``; last row the output, last column
+        the input ``delta``.
+    """
     P = Pencil(R)
     P.rows.append(compensated_output(P, att, rate, c1, c3, SR))
     M = P.matrix()

@@ -101,7 +101,7 @@ from typing import Any
 
 import numpy as np
 
-from booster_sym._base.assign import linear_assignment
+from booster_sym._base.assign import pair_up
 from booster_sym._base.jsondoc import finite_or_none as _finite
 from booster_sym.numeric.fig2 import ModelWarning
 from booster_sym.numeric.model import BoosterModel, as_model
@@ -604,10 +604,7 @@ def zero_origins(model: BoosterModel, zeros: Sequence[complex]
     if len(ends) == 0:
         return out
     cost = np.abs(z[:, None] - ends[None, :])
-    if len(z) <= len(ends):
-        rows, cols = linear_assignment(cost)
-    else:
-        cols, rows = linear_assignment(cost.T)
+    rows, cols = pair_up(cost)
     for r, c in zip(rows, cols, strict=True):
         if cost[r, c] <= 1e-6 * max(abs(z[r]), 1.0):
             out[r] = tuple(sorted(labels[c], key=_origin_key))

@@ -290,7 +290,7 @@ def _evaluator(values: dict | None, n_modes: int, name: str, level: str,
 
 def _match(prev: np.ndarray, new: np.ndarray) -> np.ndarray:
     """``new`` reordered to follow ``prev`` (finite entries; nan where none)."""
-    from booster_sym._base.assign import linear_assignment
+    from booster_sym._base.assign import pair_up
 
     out = np.full(len(prev), np.nan + 0j)
     a = np.nonzero(np.isfinite(prev))[0]
@@ -298,11 +298,8 @@ def _match(prev: np.ndarray, new: np.ndarray) -> np.ndarray:
     if not len(a) or not len(b):
         out[:len(b)] = b[:len(out)]
         return out
-    cost = np.abs(prev[a][:, None] - b[None, :])
-    if len(a) <= len(b):
-        rows, cols = linear_assignment(cost)
-    else:  # fewer roots now (one went to infinity): each new root one branch
-        cols, rows = linear_assignment(cost.T)
+    # fewer roots now (one went to infinity): each new root one branch
+    rows, cols = pair_up(np.abs(prev[a][:, None] - b[None, :]))
     out[a[rows]] = b[cols]
     left = [x for j, x in enumerate(b) if j not in set(cols)]
     free = [i for i in range(len(out)) if not np.isfinite(out[i])]

@@ -17,9 +17,7 @@ import json
 import math
 import warnings
 from pathlib import Path
-from typing import Any
 
-import mpmath
 import numpy as np
 import pytest
 from helpers import (
@@ -45,54 +43,6 @@ from booster_sym.output.report import finite_or_none, strict_json
 
 # --------------------------------------------------------------------------
 # the second route: one mode in closed form (the paper's Fig. 2 formulas)
-
-
-def closed_form(values: dict) -> dict:
-    """The Fig. 2 relating functions of a value dict in closed form (any number
-    of modes), unnormalized so that no degenerate case divides by zero.
-
-    ``theta_bar/delta = (S_theta - (I_E/I) p^2)/p^2``, ``q_i/delta = -(X_i +
-    m_n l_i p^2)/(m (p^2 + 2 zeta_i omega_i p + a_bar_i omega_i^2))`` and
-    ``delta_c''/delta = (1 + SR p) theta_bar/delta - sum_i (lambda_ig_i + SR
-    lambda_rg_i p) q_i/delta``, as callables of a complex ``p`` (mpmath, 40
-    digits).
-    """
-    def f(key: str) -> Any:
-        return mpmath.mpf(values[key])
-
-    T, m, I, l_g, m_n, l_n, I_n, SR = (f(k) for k in (
-        "T", "m", "I", "l_g", "m_n", "l_n", "I_n", "SR_rd"))
-    I_E = I_n + m_n * l_n * l_g
-    S_theta = -T * (l_g * m + l_n * m_n) / (m * I)
-    n = sum(1 for k in values if k.startswith("omega_") and k[6:].isdigit())
-
-    def theta(pv: Any) -> Any:
-        return (S_theta - I_E / I * pv**2) / pv**2
-
-    def q(i: int) -> Any:
-        om, ze, phi, lg = (f(f"{k}_{i}") for k in ("omega", "zeta", "phi_g",
-                                                   "lambda_g"))
-        l_i = l_n * phi - (I_n / m_n) * lg
-        a_bar = 1 - T * phi * lg / (m * om**2)
-        X = T * phi * (1 - I_E / I) - (T / m) * lg * m_n * l_n
-        return lambda pv: -(X + m_n * l_i * pv**2) / (
-            m * (pv**2 + 2 * ze * om * pv + a_bar * om**2))
-
-    def delta_c2(pv: Any) -> Any:
-        out = (1 + SR * pv) * theta(pv)
-        for i in range(1, n + 1):
-            out -= (f(f"lambda_ig_{i}") + SR * f(f"lambda_rg_{i}") * pv) * q(i)(pv)
-        return out
-
-    def wrap(fn: Any) -> Any:
-        def call(pv: complex) -> complex:
-            with mpmath.workdps(40):
-                return complex(fn(mpmath.mpc(pv)))
-        return call
-
-    out = {"RF_theta_bar": wrap(theta), "RF_delta_c2": wrap(delta_c2)}
-    out.update({f"RF_q_{i}": wrap(q(i)) for i in range(1, n + 1)})
-    return out
 
 
 def _write(tmp_path: Path, data: dict) -> Path:

@@ -119,7 +119,7 @@ def test_export_with_a_controller_holds_the_loop(tmp_path, capsys, fmt,
     want = Loop(BoosterModel(builtin_vehicle()),
                 find_controller("example")).closed_loop_poles()
     assert len(roots) == len(want)
-    from test_roots import worst_relative
+    from helpers import worst_relative
     assert worst_relative(roots, want) <= 1e-6
 
 

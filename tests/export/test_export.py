@@ -616,7 +616,7 @@ DEGENERATE_EXPORTS = {
 def test_degenerate_vehicles_export_and_read_back(tmp_path, label, fmt):
     """Every format writes the degenerate vehicles of issue 9 (no "inconsistent
     gain"), the JSON strictly, and reads back to the same models."""
-    from test_strict_json import closed_form
+    from helpers import closed_form
 
     v = DEGENERATE_EXPORTS[label](EXAMPLE)
     model = BoosterModel(v)

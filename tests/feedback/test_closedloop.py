@@ -99,7 +99,8 @@ def test_full_level_roots_satisfy_the_reference_characteristic_equation(
         assert len(P) == len(model.poles()) + len(act) - 1 + len(den) - 1
         for z in P:  # the hand-written A-1 of tests/reference_a1.py
             G = a1_response(params, z)["delta_c2"]
-            lhs, rhs = _poly(act, z) * _poly(den, z), S * _poly(num, z) * G
+            # act constant first; c2 a Rational, highest power first
+            lhs, rhs = _poly(act, z) * np.polyval(den, z), S * np.polyval(num, z) * G
             assert abs(lhs + rhs) <= 1e-7 * (abs(lhs) + abs(rhs))
 
 
