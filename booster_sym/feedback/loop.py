@@ -45,6 +45,7 @@ from booster_sym.numeric.pencil import (
     output_matrix,
 )
 from booster_sym.numeric.roots import matrix_polynomial_roots
+from booster_sym.numeric.solve import rosenbrock_state
 
 __all__ = ["Loop", "Zeros_B1", "b1_rosenbrock", "closed_loop_matrix", "LOOP_IO"]
 
@@ -274,9 +275,7 @@ class Loop:
         R, att, rate = self._rows
         pv = np.asarray(p, dtype=complex)
         flat = pv.reshape(-1)
-        S = (R[0][None] + flat[:, None, None] * R[1][None]
-             + (flat * flat)[:, None, None] * R[2][None])
-        x = _solve(S[:, :-1, :-1], -S[:, :-1, -1], R)
+        _, x = rosenbrock_state(R, flat, robust=True)
         x = np.concatenate([x, np.ones((len(flat), 1))], axis=1)
 
         def signal(row: np.ndarray) -> np.ndarray:
@@ -409,43 +408,6 @@ class Loop:
         callable
         """
         return lambda pv: np.asarray(self.open_loop(np.asarray(pv)), dtype=complex)
-
-
-def _structurally_singular(R: np.ndarray) -> bool:
-    """Whether the dynamics block of ``R(p)`` is singular at every ``p``.
-
-    Rank-deficient at two generic points.
-    """
-    out = True
-    for pt in (0.7318 + 1.1931j, -0.4127 + 2.3374j):
-        A = R[0, :-1, :-1] + pt * R[1, :-1, :-1] + pt * pt * R[2, :-1, :-1]
-        sv = np.linalg.svd(A, compute_uv=False)
-        out &= bool(len(sv) and sv[-1] <= 1e-13 * sv[0])
-    return out
-
-
-def _solve(A: np.ndarray, b: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """Solve the stacked systems ``A x = b``.
-
-    At a pole (a singular ``A``) the response is infinite; a structurally
-    singular system (e.g. ``S_theta = I_E = 0``: theta_bar does not respond)
-    takes the least-squares solution.
-    """
-    try:
-        return np.linalg.solve(A, b[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        pass
-    structural = _structurally_singular(R)
-    out = np.empty(b.shape, dtype=complex)
-    for k in range(len(A)):
-        try:
-            if structural:
-                raise np.linalg.LinAlgError
-            out[k] = np.linalg.solve(A[k], b[k])
-        except np.linalg.LinAlgError:
-            out[k] = (np.linalg.lstsq(A[k], b[k], rcond=None)[0] if structural
-                      else np.full(b.shape[1], np.inf + 0j))
-    return out
 
 
 def _nozzle(model: BoosterModel) -> Rational:

@@ -55,6 +55,7 @@ from booster_sym.numeric.roots import (
     matrix_polynomial_roots,
     reference_frequency,
 )
+from booster_sym.numeric.solve import rosenbrock_transfer
 
 __all__ = ["FullModel", "full_model", "full_zeros_poles", "INPUTS", "OUTPUTS",
            "DRAG_FORMS", "has_beyond"]
@@ -214,12 +215,7 @@ class FullModel:
         complex
             The transfer function ``output/input`` at ``pv``.
         """
-        R = self.system_matrix(values)
-        S = R[0] + pv * R[1] + pv * pv * R[2]
-        M, b = S[:-1, :-1], -S[:-1, -1]
-        c, d = S[-1, :-1], S[-1, -1]
-        x = np.linalg.solve(M, b)
-        return complex(c @ x + d)
+        return complex(rosenbrock_transfer(self.system_matrix(values), pv))
 
     def zeros_poles(self, values: Mapping[str, float]) -> tuple[Zeros, Zeros]:
         """Zeros and poles of ``y/u`` as :class:`booster_sym.numeric.roots.Zeros`.

@@ -47,6 +47,7 @@ from booster_sym._base.levels import (
 )
 from booster_sym.inputs.vehicle import AERO_KEYS, BOOSTER_KEYS, MODE_KEYS, mode_key
 from booster_sym.numeric.fig2 import Fig2Values, numeric_model
+from booster_sym.numeric.solve import rosenbrock_transfer
 
 __all__ = ["BoosterModel", "Fig2Arrays", "LEVELS", "INPUTS", "OUTPUTS",
            "BOOSTER_KEYS", "AERO_KEYS", "MODE_KEYS", "ASSUMPTIONS", "mode_key",
@@ -917,14 +918,7 @@ class BoosterModel:
         complex or numpy.ndarray
             Shaped as ``p``.
         """
-        R = self._rosenbrock_coefficients
-        pv = np.asarray(p, dtype=complex)
-        flat = pv.reshape(-1)
-        S = (R[0][None] + flat[:, None, None] * R[1][None]
-             + (flat * flat)[:, None, None] * R[2][None])
-        x = np.linalg.solve(S[:, :-1, :-1], -S[:, :-1, -1:])[..., 0]
-        h = np.einsum("kj,kj->k", S[:, -1, :-1], x) + S[:, -1, -1]
-        return complex(h[0]) if pv.ndim == 0 else h.reshape(pv.shape)
+        return rosenbrock_transfer(self._rosenbrock_coefficients, p)
 
     def frequency_response(self, omega: np.ndarray) -> np.ndarray:
         """The complex frequency response at ``p = j omega``.

@@ -114,6 +114,7 @@ import numpy as np
 import scipy.linalg
 
 from booster_sym.numeric.model import BoosterModel, Model, as_model, count_modes
+from booster_sym.numeric.solve import rosenbrock_transfer
 
 __all__ = ["Zeros", "zeros", "zeros_companion", "zeros_mpmath", "rosenbrock",
            "reference_frequency", "count_modes", "as_model", "Model",
@@ -547,10 +548,7 @@ def transfer(model: Model, pv: complex, form: str | None = None) -> complex:
     complex
         The open-loop relating function at ``pv`` (dimensionless).
     """
-    R = rosenbrock_raw(model, form=form)
-    S = R[0] + pv * R[1] + pv * pv * R[2]
-    x = np.linalg.solve(S[:-1, :-1], -S[:-1, -1])
-    return complex(S[-1, :-1] @ x + S[-1, -1])
+    return complex(rosenbrock_transfer(rosenbrock_raw(model, form=form), pv))
 
 
 def rosenbrock_raw(model: Model, modes: Sequence[int] | None = None,
