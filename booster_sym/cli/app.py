@@ -265,10 +265,9 @@ def _vehicle(path):
     ``None`` is the built-in example; a name of a shipped vehicle that is not
     a file (``greensite_t072``, ``example_shapes``) is that vehicle.
     """
-    from booster_sym.inputs.vehicle import builtin_vehicle, find_vehicle
+    from booster_sym.inputs.vehicle import find_vehicle
 
-    return _with_warnings(lambda: builtin_vehicle() if path is None
-                          else find_vehicle(str(path)))
+    return _with_warnings(lambda: find_vehicle(path))
 
 
 _PRINTED: set = set()

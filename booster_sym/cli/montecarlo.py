@@ -317,12 +317,12 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
         task = with_warnings(lambda: MonteCarlo.from_profile(
             profile, controller, dispersion, step=args.step, **kw))
     else:
-        from booster_sym.cli.app import _vehicle
         from booster_sym.inputs.controller import find_controller
+        from booster_sym.inputs.vehicle import find_vehicle
 
         if args.step is not None:
             raise ProfileError("--step", "--step", "only with a flight profile")
-        vehicle = _vehicle(args.source)
+        vehicle = with_warnings(lambda: find_vehicle(args.source))
         controller = with_warnings(lambda: find_controller(args.controller))
         task = MonteCarlo.from_vehicle(vehicle, controller, dispersion, **kw)
     try:

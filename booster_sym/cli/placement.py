@@ -153,16 +153,15 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     """
     from pathlib import Path
 
-    from booster_sym.cli.app import _vehicle
     from booster_sym.inputs.controller import find_controller
-    from booster_sym.inputs.vehicle import VehicleError
+    from booster_sym.inputs.vehicle import VehicleError, find_vehicle
     from booster_sym.output.plots import write_placement_plot
     from booster_sym.studies.placement import (
         placement,
         placement_json,
     )
 
-    vehicle = _vehicle(args.vehicle)
+    vehicle = with_warnings(lambda: find_vehicle(args.vehicle))
     shapes = list(vehicle.shapes)
     if args.controller == "greensite" and args.profile is not None:
         from booster_sym.studies.sweep import greensite_schedule

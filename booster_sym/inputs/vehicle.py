@@ -1048,14 +1048,14 @@ def builtin_vehicle(name: str = "example") -> Vehicle:
     return _SHIPPED.builtin(name)
 
 
-def find_vehicle(arg: str) -> Vehicle:
+def find_vehicle(arg: str | None = None) -> Vehicle:
     """A vehicle file, or a shipped vehicle named ``arg`` (``greensite_t072``).
 
     Parameters
     ----------
-    arg : str
+    arg : str, optional
         A path; where no such file exists and ``arg`` names a shipped
-        vehicle, that one.
+        vehicle, that one; None: the built-in example.
 
     Returns
     -------
@@ -1066,4 +1066,4 @@ def find_vehicle(arg: str) -> Vehicle:
     VehicleError
         Neither a file nor a shipped name (the shipped names are listed).
     """
-    return _SHIPPED.find(arg)
+    return builtin_vehicle() if arg is None else _SHIPPED.find(str(arg))
