@@ -410,12 +410,31 @@ class Loop:
         return lambda pv: np.asarray(self.open_loop(np.asarray(pv)), dtype=complex)
 
 
+def nozzle_arrays(model: BoosterModel) -> tuple[np.ndarray, np.ndarray]:
+    """The coefficients of the level's ``(PF)_n``, highest power first.
+
+    Parameters
+    ----------
+    model : BoosterModel
+        One vehicle or a batch.
+
+    Returns
+    -------
+    num, den : numpy.ndarray
+        ``(3,)`` each, or ``(K, 3)`` for a batch of ``K``.
+    """
+    rigid, _ = model._raw
+    shape = (len(model),) if model.batch else ()
+    num, den = (np.stack([np.broadcast_to(np.asarray(rigid[f"nozzle_{part}{k}"], float),
+                                          shape) for k in (2, 1, 0)], axis=-1)
+                for part in ("num", "den"))
+    return num, den
+
+
 def _nozzle(model: BoosterModel) -> Rational:
     """The model level's ``(PF)_n = delta/delta_a`` (Fig. 2 / A2-5)."""
-    rigid, _ = model._raw
-    num = [float(rigid[f"nozzle_num{k}"]) for k in range(3)]
-    den = [float(rigid[f"nozzle_den{k}"]) for k in range(3)]
-    return Rational(tuple(np.trim_zeros(np.array(num[::-1]), "f")) or (0.0,),
-                    tuple(np.trim_zeros(np.array(den[::-1]), "f")))
+    num, den = nozzle_arrays(model)
+    return Rational(tuple(np.trim_zeros(num, "f")) or (0.0,),
+                    tuple(np.trim_zeros(den, "f")))
 
 

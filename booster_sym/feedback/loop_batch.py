@@ -43,7 +43,7 @@ from booster_sym._base.jsondoc import finite_or_none as _opt
 from booster_sym.feedback.bands import band_edges as _bands
 from booster_sym.feedback.bands import bisect_rows as _bisect_rows
 from booster_sym.feedback.bands import peak_in_band
-from booster_sym.feedback.loop import Loop
+from booster_sym.feedback.loop import Loop, nozzle_arrays
 from booster_sym.feedback.verdicts import ModeVerdict, RigidMargins
 from booster_sym.inputs.controller import Controller, Rational
 from booster_sym.numeric.model import BoosterModel
@@ -211,12 +211,7 @@ def _stack_units(units: Sequence[Rational], what: str, index: np.ndarray
 
 def _nozzle_batch(model: BoosterModel) -> RationalBatch:
     """The level's ``(PF)_n`` of every row (as :func:`.loop._nozzle`)."""
-    rigid, _ = model._raw
-    K = len(model)
-    num = np.stack([np.broadcast_to(np.asarray(rigid[f"nozzle_num{k}"], float), (K,))
-                    for k in (2, 1, 0)], axis=1)
-    den = np.stack([np.broadcast_to(np.asarray(rigid[f"nozzle_den{k}"], float), (K,))
-                    for k in (2, 1, 0)], axis=1)
+    num, den = nozzle_arrays(model)
     for lead in range(3):
         nz = den[:, lead] != 0
         if np.all(nz):
