@@ -2,9 +2,13 @@
 
 Every JSON document booster-sym writes is strict JSON: a quantity that does
 not exist is ``null``, never ``NaN`` or ``Infinity``, and complex numbers are
-``[re, im]`` pairs. The documents are built by pure functions of each stage
-(``..._json``) from these converters, and :func:`strict_json` is the guarantee
-behind them.
+``[re, im]`` pairs. :func:`strict_json` is the guarantee behind every one.
+
+One style, two levels: a result object of one quantity serializes itself
+(``ModeVerdict.to_json()``, ``Event.to_json()``, ``SingularityPhase.to_json()``);
+a command's whole document is a pure function of the stage that computed it,
+named ``<command>_json`` (``analyze_json``, ``loop_json``, ``sweep_json``,
+``montecarlo_json``), composed of those objects and of these converters.
 """
 
 from __future__ import annotations
