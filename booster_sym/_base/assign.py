@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["linear_assignment", "pair_up"]
+__all__ = ["linear_assignment", "pair_up", "follow_roots"]
 
 
 def linear_assignment(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -101,3 +101,38 @@ def pair_up(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return linear_assignment(c)
     cols, rows = linear_assignment(c.T)
     return rows, cols
+
+
+def follow_roots(prev: np.ndarray, new: np.ndarray) -> np.ndarray:
+    """``new`` reordered to follow ``prev``: the branches of a root locus.
+
+    Finite roots are paired at minimum total distance (:func:`pair_up`); a
+    root that went to infinity leaves its branch ``nan``, and one that came
+    back takes a free branch.
+
+    Parameters
+    ----------
+    prev : numpy.ndarray
+        The branches so far (``nan`` where a branch is at infinity).
+    new : numpy.ndarray
+        The roots at the next parameter value (non-finite ones ignored).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, the length of ``prev``.
+    """
+    out = np.full(len(prev), np.nan + 0j)
+    a = np.nonzero(np.isfinite(prev))[0]
+    b = new[np.isfinite(new)]
+    if not len(a) or not len(b):
+        out[:len(b)] = b[:len(out)]
+        return out
+    # fewer roots now (one went to infinity): each new root one branch
+    rows, cols = pair_up(np.abs(prev[a][:, None] - b[None, :]))
+    out[a[rows]] = b[cols]
+    left = [x for j, x in enumerate(b) if j not in set(cols)]
+    free = [i for i in range(len(out)) if not np.isfinite(out[i])]
+    for i, x in zip(free, left, strict=False):
+        out[i] = x
+    return out

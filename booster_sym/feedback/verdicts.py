@@ -54,7 +54,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from booster_sym._base.assign import linear_assignment
+from booster_sym._base.assign import follow_roots, pair_up
 from booster_sym._base.jsondoc import finite_or_none as _f
 from booster_sym.feedback.bands import band_edges, peak_in_band
 from booster_sym.feedback.loop import Loop
@@ -236,7 +236,7 @@ def mode_poles(loop: Loop) -> np.ndarray:
     cand = cand[cand.imag >= 0]
     cost = np.abs(nominal[:, None] - cand[None, :]) / np.maximum(
         np.abs(nominal[:, None]), 1e-300)
-    _, cols = linear_assignment(cost)
+    _, cols = pair_up(cost)
     return cand[cols]
 
 
@@ -577,11 +577,6 @@ def gain_locus(loop: Loop, lo: float, hi: float, points: int = 60,
     roots = {g: loop.closed_loop_poles(g) for g in gains}
     width = max(len(r) for r in roots.values())
 
-    def match(prev: np.ndarray, new: np.ndarray) -> np.ndarray:
-        cost = np.abs(prev[:, None] - new[None, :])
-        _, cols = linear_assignment(cost)
-        return new[cols]
-
     k = 0
     while k < len(gains) - 1 and len(gains) < max_points:
         a, b = gains[k], gains[k + 1]
@@ -589,7 +584,7 @@ def gain_locus(loop: Loop, lo: float, hi: float, points: int = 60,
         if len(ra) != len(rb):
             k += 1
             continue
-        rb = match(ra, rb)
+        rb = follow_roots(ra, rb)
         sep = np.abs(ra[:, None] - ra[None, :]) + np.diag(np.full(len(ra), np.inf))
         gap = np.min(sep, axis=1) if len(ra) > 1 else np.full(len(ra), np.inf)
         scale = np.maximum(np.abs(ra), 1e-6 * loop.model.reference_frequency())
@@ -605,7 +600,7 @@ def gain_locus(loop: Loop, lo: float, hi: float, points: int = 60,
     for j, g in enumerate(gains):
         r = roots[g]
         if prev is not None and len(r) == len(prev):
-            r = match(prev, r)
+            r = follow_roots(prev, r)
         out[j, :len(r)] = r
         prev = r
     return np.asarray(gains), out

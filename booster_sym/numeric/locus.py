@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from booster_sym._base.assign import linear_assignment
+from booster_sym._base.assign import pair_up
 from booster_sym._base.progress import progress
 from booster_sym.numeric.fig2 import quadratic_roots, warn_case
 from booster_sym.numeric.model import Model, as_model
@@ -355,7 +355,7 @@ def _match(prev: np.ndarray, new: np.ndarray, big: float) -> np.ndarray:
     cost[both_inf] = 0.0
     cols = np.argmin(cost, axis=1)
     if len(np.unique(cols)) != len(cols):  # row minima not a permutation
-        _, cols = linear_assignment(cost)
+        _, cols = pair_up(cost)
     # else: every row at its minimum, a lower bound of any assignment: optimal
     return new[cols]
 

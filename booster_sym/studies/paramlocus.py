@@ -39,6 +39,7 @@ from typing import Any
 
 import numpy as np
 
+from booster_sym._base.assign import follow_roots
 from booster_sym.inputs.controller import Actuator, Controller, Rational
 
 __all__ = ["Crossing", "ParameterLocus", "controller_parameters", "parameter_locus",
@@ -288,26 +289,6 @@ def _evaluator(values: dict | None, n_modes: int, name: str, level: str,
     return roots, nominal
 
 
-def _match(prev: np.ndarray, new: np.ndarray) -> np.ndarray:
-    """``new`` reordered to follow ``prev`` (finite entries; nan where none)."""
-    from booster_sym._base.assign import pair_up
-
-    out = np.full(len(prev), np.nan + 0j)
-    a = np.nonzero(np.isfinite(prev))[0]
-    b = new[np.isfinite(new)]
-    if not len(a) or not len(b):
-        out[:len(b)] = b[:len(out)]
-        return out
-    # fewer roots now (one went to infinity): each new root one branch
-    rows, cols = pair_up(np.abs(prev[a][:, None] - b[None, :]))
-    out[a[rows]] = b[cols]
-    left = [x for j, x in enumerate(b) if j not in set(cols)]
-    free = [i for i in range(len(out)) if not np.isfinite(out[i])]
-    for i, x in zip(free, left, strict=False):
-        out[i] = x
-    return out
-
-
 def _too_far(ra: np.ndarray, rb: np.ndarray, floor: float) -> bool:
     ok = np.isfinite(ra) & np.isfinite(rb)
     if not ok.any():
@@ -385,7 +366,7 @@ def parameter_locus(vehicle: Any, name: str, lo: float, hi: float,
         bad = []
         for k, x in enumerate(xs):
             r = _pad(found[x], width)
-            cur = r if prev is None else _match(prev, r)
+            cur = r if prev is None else follow_roots(prev, r)
             order.append(cur)
             if prev is not None and _too_far(prev, cur, floor) and \
                     abs(x - xs[k - 1]) > 1e-9 * span:
@@ -401,7 +382,7 @@ def parameter_locus(vehicle: Any, name: str, lo: float, hi: float,
     prev = None
     for k, x in enumerate(xs):
         r = _pad(found[x], width)
-        branches[k] = r if prev is None else _match(prev, r)
+        branches[k] = r if prev is None else follow_roots(prev, r)
         prev = branches[k]
     crossings = _bisect_events(xs, branches, roots_of, width, "imaginary_axis",
                                tolerance * span, floor)

@@ -29,3 +29,34 @@ def test_bad_input():
         linear_assignment(np.ones((3, 2)))
     with pytest.raises(ValueError, match="finite"):
         linear_assignment(np.array([[np.inf]]))
+
+
+def test_pair_up_is_rectangular_either_way() -> None:
+    import itertools
+
+    from booster_sym._base.assign import pair_up
+
+    rng = np.random.default_rng(5)
+    for n, m in ((2, 5), (5, 2), (4, 4), (0, 3), (3, 0)):
+        cost = rng.uniform(size=(n, m))
+        rows, cols = pair_up(cost)
+        assert len(rows) == len(cols) == min(n, m)
+        assert len(set(rows)) == len(rows) and len(set(cols)) == len(cols)
+        if min(n, m) == 0:
+            continue
+        best = min(sum(cost[r, c] for r, c in zip(rs, cs, strict=True))
+                   for rs in itertools.permutations(range(n), min(n, m))
+                   for cs in itertools.permutations(range(m), min(n, m)))
+        assert np.isclose(cost[rows, cols].sum(), best)
+
+
+def test_follow_roots_keeps_branches_through_infinity() -> None:
+    from booster_sym._base.assign import follow_roots
+
+    prev = np.array([1 + 1j, 1 - 1j, -5.0 + 0j])
+    new = np.array([-5.1 + 0j, 1.1 - 1j, 1.1 + 1j])
+    assert np.array_equal(follow_roots(prev, new), [1.1 + 1j, 1.1 - 1j, -5.1 + 0j])
+    gone = follow_roots(prev, np.array([1.2 - 1j, 1.2 + 1j]))  # one went away
+    assert gone[0] == 1.2 + 1j and gone[1] == 1.2 - 1j and np.isnan(gone[2])
+    back = follow_roots(gone, np.array([1.3 + 1j, 40.0 + 0j, 1.3 - 1j]))
+    assert back[0] == 1.3 + 1j and back[1] == 1.3 - 1j and back[2] == 40.0
