@@ -58,6 +58,7 @@ import warnings
 from collections.abc import Sequence
 
 from booster_sym import __version__
+from booster_sym.cli import options
 
 __all__ = ["main", "build_parser"]
 
@@ -171,14 +172,15 @@ def build_parser() -> argparse.ArgumentParser:
                     help="trace versus this parameter instead: a vehicle key "
                          "(lambda_rg_2, omega_1, SR_rd ...), a controller's (S_oc, "
                          "c2.pole_1, actuator.tau ...) or t over a profile")
-    lo.add_argument("--from", dest="lo", type=float, default=None, metavar="A")
-    lo.add_argument("--to", dest="hi", type=float, default=None, metavar="B")
+    lo.add_argument("--from", dest="lo", type=options.number(),
+                    default=None, metavar="A")
+    lo.add_argument("--to", dest="hi", type=options.number(), default=None, metavar="B")
     lo.add_argument("--controller", default=None, metavar="CTRL",
                     help="with --vary: the loop (needed for --what closed-loop; its "
                          "c1/c3 enter the zeros)")
     lo.add_argument("--what", choices=("zeros", "closed-loop"), default="zeros",
                     help="with --vary: the zeros of (RF)_b or the closed-loop roots")
-    lo.add_argument("--points", type=int, default=41, metavar="N",
+    lo.add_argument("--points", type=options.points, default=41, metavar="N",
                     help="with --vary: initial uniform values (refined)")
     lo.add_argument("--json", action="store_true",
                     help="with --vary: print one JSON object")
@@ -521,8 +523,6 @@ def _parameter_locus(args: argparse.Namespace) -> int:
             raise _InputError(flag, f"must be finite, got {value!r}")
     if args.lo == args.hi:
         raise _InputError("--to", "must differ from --from")
-    if not 2 <= args.points <= 2000:
-        raise _InputError("--points", f"must be 2 ... 2000, got {args.points}")
     controller = None
     if args.controller is not None:
         from booster_sym.inputs.controller import find_controller

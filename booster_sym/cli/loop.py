@@ -12,6 +12,8 @@ from __future__ import annotations
 import argparse
 import math
 
+from booster_sym.cli import options
+
 __all__ = ["add_parser", "loop_text", "run"]
 
 
@@ -42,9 +44,11 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
                          "figures into DIR")
     lp.add_argument("--format", default="png", choices=("png", "pdf", "svg"),
                     help="figure format with --out (default png)")
-    lp.add_argument("--gain-margin", type=float, default=6.0, metavar="DB",
+    lp.add_argument("--gain-margin", type=options.gain_margin,
+                    default=6.0, metavar="DB",
                     help="required attenuation / gain margin (default 6 dB)")
-    lp.add_argument("--phase-margin", type=float, default=30.0, metavar="DEG",
+    lp.add_argument("--phase-margin", type=options.phase_margin,
+                    default=30.0, metavar="DEG",
                     help="required phase margin (default 30 deg)")
     return lp
 

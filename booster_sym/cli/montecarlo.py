@@ -19,19 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
+from booster_sym.cli import options
+
 __all__ = ["add_parser", "montecarlo_text", "run", "summary_markdown",
            "write_outputs"]
-
-
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got "
-                                         f"{text!r}") from None
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {v}")
-    return v
 
 
 def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
@@ -58,17 +49,19 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
     mp.add_argument("--dispersions", required=True, metavar="FILE",
                     help="dispersion TOML file (seed, [parameters.NAME], "
                          "[[correlations]]) or a shipped name ('example')")
-    mp.add_argument("--samples", required=True, type=_positive_int, metavar="N")
+    mp.add_argument("--samples", required=True, type=options.samples, metavar="N")
     mp.add_argument("--level", "--model", dest="level",
                     choices=("simplified", "approximate"), default="simplified")
-    mp.add_argument("--step", type=float, default=None, metavar="S",
+    mp.add_argument("--step", type=options.positive_seconds, default=None, metavar="S",
                     help="with a profile: every S seconds instead of its rows")
-    mp.add_argument("--gain-margin", type=float, default=6.0, metavar="DB",
+    mp.add_argument("--gain-margin", type=options.gain_margin,
+                    default=6.0, metavar="DB",
                     help="required attenuation of a gain-stabilized mode (6 dB)")
-    mp.add_argument("--phase-margin", type=float, default=30.0, metavar="DEG",
+    mp.add_argument("--phase-margin", type=options.phase_margin,
+                    default=30.0, metavar="DEG",
                     help="required phase margin of a phase-stabilized mode (30 deg)")
     par = mp.add_mutually_exclusive_group()
-    par.add_argument("--workers", type=_positive_int, default=None, metavar="K",
+    par.add_argument("--workers", type=options.workers, default=None, metavar="K",
                      help="run the chunks on a local Dask cluster of K processes")
     par.add_argument("--scheduler", default=None, metavar="ADDRESS",
                      help="run the chunks on the Dask cluster at ADDRESS")

@@ -15,6 +15,8 @@ import sys
 
 import numpy as np
 
+from booster_sym.cli import options
+
 __all__ = ["add_parser", "placement_text", "run"]
 
 
@@ -46,7 +48,7 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
     pp.add_argument("--blend", default=None, metavar="XA,XB",
                     help="two rate gyros at XA and XB blended: the first axis is "
                          "the blend ratio")
-    pp.add_argument("--shift", type=float, default=0.0, metavar="DX",
+    pp.add_argument("--shift", type=options.number(), default=0.0, metavar="DX",
                     help="robustness: the mode shapes moved by -DX and +DX (m)")
     pp.add_argument("--profile", default=None, metavar="PROFILE",
                     help="along a flight: the profile's vehicle at --times (the "
@@ -56,8 +58,10 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
                     help="with --profile (default: 5 times over the profile)")
     pp.add_argument("--level", "--model", dest="level",
                     choices=("simplified", "approximate"), default="simplified")
-    pp.add_argument("--gain-margin", type=float, default=6.0, metavar="DB")
-    pp.add_argument("--phase-margin", type=float, default=30.0, metavar="DEG")
+    pp.add_argument("--gain-margin", type=options.gain_margin,
+                    default=6.0, metavar="DB")
+    pp.add_argument("--phase-margin", type=options.phase_margin,
+                    default=30.0, metavar="DEG")
     pp.add_argument("--json", action="store_true", help="print one JSON object")
     pp.add_argument("--out", default=None, metavar="DIR",
                     help="write placement.json and placement_map.png into DIR")

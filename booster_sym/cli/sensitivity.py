@@ -12,6 +12,8 @@ from __future__ import annotations
 import argparse
 import math
 
+from booster_sym.cli import options
+
 __all__ = ["add_parser", "parse_parameters", "sensitivity_text", "run"]
 
 DEFAULT_TOP = 10
@@ -43,7 +45,7 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
                     help="comma-separated vehicle keys (T, m, ..., omega_1, "
                          "lambda_rg_2, ...; default every booster and mode "
                          "constant)")
-    sp.add_argument("--top", type=int, default=None, metavar="K",
+    sp.add_argument("--top", type=options.top, default=None, metavar="K",
                     help=f"rows per ranked table (default {DEFAULT_TOP} in the "
                          "text, all in --json)")
     sp.add_argument("--json", action="store_true", help="print one JSON object")

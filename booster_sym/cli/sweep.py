@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from booster_sym.cli import options
+
 __all__ = ["add_parser", "run", "sweep_text", "sweep_csv", "sweep_table",
            "summary_markdown",
            "write_outputs"]
@@ -48,19 +50,22 @@ def add_parser(sub) -> argparse.ArgumentParser:
     sp.add_argument("--controller", default=None, metavar="CTRL",
                     help="controller file, shipped name, or 'greensite' (the "
                          "autopilot varying in time)")
-    sp.add_argument("--step", type=float, default=None, metavar="S",
+    sp.add_argument("--step", type=options.positive_seconds, default=None, metavar="S",
                     help="time step in s (default: the profile's rows)")
     sp.add_argument("--level", "--model", dest="level",
                     choices=("simplified", "approximate"), default="simplified")
-    sp.add_argument("--tolerance", type=float, default=None, metavar="S",
+    sp.add_argument("--tolerance", type=options.positive_seconds,
+                    default=None, metavar="S",
                     help="bracket width of the bisected event times (default "
                          "0.001 s)")
     sp.add_argument("--no-verdicts", action="store_true",
                     help="closed-loop roots and stability only (faster)")
-    sp.add_argument("--gain-margin", type=float, default=6.0, metavar="DB")
-    sp.add_argument("--phase-margin", type=float, default=30.0, metavar="DEG")
+    sp.add_argument("--gain-margin", type=options.gain_margin,
+                    default=6.0, metavar="DB")
+    sp.add_argument("--phase-margin", type=options.phase_margin,
+                    default=30.0, metavar="DEG")
     par = sp.add_mutually_exclusive_group()
-    par.add_argument("--workers", type=int, default=None, metavar="K",
+    par.add_argument("--workers", type=options.workers, default=None, metavar="K",
                      help="evaluate chunks of times on a local Dask cluster of K "
                           "processes")
     par.add_argument("--scheduler", default=None, metavar="ADDRESS",
@@ -100,9 +105,15 @@ def profile_and_controller(source: str, controller: str | None,
     """
     from booster_sym.inputs.profile import ProfileError, find_profile
 
+
     profile = with_warnings(lambda: find_profile(source))
     if step is not None and not (math.isfinite(step) and step > 0):
         raise ProfileError("--step", "--step", f"must be > 0, got {step!r}")
+    span = float(profile.times[-1] - profile.times[0])
+    if step is not None and span / step >= options.MAX_TIMES:
+        raise ProfileError("--step", "--step", f"{step:g} s gives {span / step:.3g} "
+                           f"times over the profile's {span:g} s; at most "
+                           f"{options.MAX_TIMES}")
     ctrl = with_warnings(lambda: _controller(controller))
     if controller == "greensite" and (profile.times[0] < 0
                                       or profile.times[-1] > 150):
@@ -454,6 +465,11 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     tol = TOLERANCE if args.tolerance is None else args.tolerance
     if not (math.isfinite(tol) and tol > 0):
         raise ProfileError("--tolerance", "--tolerance", f"must be > 0, got {tol!r}")
+    scale = max(abs(float(profile.times[0])), abs(float(profile.times[-1])), 1.0)
+    if tol < 1e-12 * scale:
+        raise ProfileError("--tolerance", "--tolerance", f"{tol:g} s is below the "
+                           f"resolution of the profile's times (at least "
+                           f"{1e-12 * scale:g} s)")
     if args.workers is not None and args.workers < 1:
         raise ProfileError("--workers", "--workers", f"must be >= 1, got "
                            f"{args.workers}")
