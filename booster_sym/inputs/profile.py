@@ -52,7 +52,7 @@ from typing import Any
 import numpy as np
 
 from booster_sym._base.shipped import ShippedKind
-from booster_sym.inputs.validate import loads, read_file
+from booster_sym.inputs.validate import describe, loads, read_file
 from booster_sym.inputs.vehicle import (
     AERO_KEYS,
     BOOSTER_KEYS,
@@ -230,15 +230,21 @@ def _check_columns(file: str, names: Sequence[str]) -> int:
     return n
 
 
+_CSV_NUMBER = re.compile(r"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+                         r"|inf|infinity|nan)", re.IGNORECASE)
+"""A CSV cell's number: decimal digits with an optional exponent (no ``_``
+separators, no hexadecimal); ``inf``/``nan`` are read to be refused as
+not finite."""
+
+
 def _cell(file: str, where: str, value: Any) -> float:
     if isinstance(value, str):
         text = value.strip()
         if not text:
             raise _err(file, where, "missing value")
-        try:
-            value = float(text)
-        except ValueError:
-            raise _err(file, where, f"expected a number, got {value!r}") from None
+        if not _CSV_NUMBER.fullmatch(text):
+            raise _err(file, where, f"expected a number, got {value!r}")
+        value = float(text)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise _err(file, where, f"expected a number, got {type(value).__name__} "
                    f"{value!r}")
@@ -311,6 +317,8 @@ def profile_from_rows(rows: Sequence[Mapping[str, Any]], names: Sequence[str],
                        f"(previous row t = {prev:g})")
         prev = t
         values = dict(zip(names, table[k - 1], strict=True))
+        if "S_oc" in values and values["S_oc"] == 0.0:  # as a controller file
+            raise _err(file, f"{label}: S_oc", "must be non-zero")
         data: dict[str, Any] = {"name": name or "profile"}
         data.update({key: values[key] for key in (*BOOSTER_KEYS, *AERO_KEYS)
                      if key in values})
@@ -392,6 +400,12 @@ def _parse_toml(raw: bytes, file: str) -> Profile:
     if "t" in names:
         names.remove("t")
         names.insert(0, "t")
+    for k, row in enumerate(rows, start=1):  # TOML numbers are numbers
+        for key, value in row.items():
+            if isinstance(value, str):
+                raise _err(file, f"{_row_label(k, None)}: {key}",
+                           f"expected a number, got {describe(value)} (write "
+                           "numbers without quotes)")
     return profile_from_rows(rows, names, file, data.get("name", ""),
                              data.get("source", ""))
 
