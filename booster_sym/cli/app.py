@@ -59,6 +59,7 @@ from collections.abc import Sequence
 
 from booster_sym import __version__
 from booster_sym.cli import options
+from booster_sym.inputs.validate import InputError, OptionError
 
 __all__ = ["main", "build_parser"]
 
@@ -232,7 +233,7 @@ def _derive(args: argparse.Namespace) -> int:
     from booster_sym.output.report import derive_json, derive_text
 
     if not 0 <= args.modes <= MAX_MODES:
-        raise _InputError("--modes", f"must be between 0 and {MAX_MODES}")
+        raise OptionError("--modes", f"must be between 0 and {MAX_MODES}")
     status = EXIT_OK
     check = None
     if args.check:
@@ -309,7 +310,7 @@ def _analyze(args: argparse.Namespace) -> int:
     from booster_sym.output.report import analyze_json, analyze_text
 
     if args.precision is not None and not 16 <= args.precision <= 1000:
-        raise _InputError("--precision", "must be between 16 and 1000 digits")
+        raise OptionError("--precision", "must be between 16 and 1000 digits")
     controller = None
     if args.controller is not None:
         from booster_sym.inputs.controller import find_controller
@@ -322,7 +323,7 @@ def _analyze(args: argparse.Namespace) -> int:
         from booster_sym.output.report import full_json, full_text
 
         if args.precision is not None:
-            raise _InputError("--precision", "is for the simplified and "
+            raise OptionError("--precision", "is for the simplified and "
                               "approximate models")
         if args.json:
             text = _with_warnings(lambda: _json(
@@ -333,9 +334,9 @@ def _analyze(args: argparse.Namespace) -> int:
         _emit(text)
         return EXIT_OK
     if args.input != "delta":
-        raise _InputError("--input", "delta_a needs --level full")
+        raise OptionError("--input", "delta_a needs --level full")
     if args.output != "delta_c2":
-        raise _InputError("--output", "gyro outputs need --level full")
+        raise OptionError("--output", "gyro outputs need --level full")
     try:
         if args.json:
             text = _with_warnings(lambda: _json(
@@ -346,7 +347,7 @@ def _analyze(args: argparse.Namespace) -> int:
     except ArithmeticError as err:
         if args.precision is None or isinstance(err, ZeroDivisionError):
             raise  # not the mpmath route's own failure
-        raise _InputError("--precision", f"the mpmath route cannot evaluate "
+        raise OptionError("--precision", f"the mpmath route cannot evaluate "
                           f"{_shown(vehicle.path)} ({_shown(err)}); the default "
                           "route answers without --precision") from None
     _emit(text)
@@ -365,9 +366,9 @@ def _analyze_compensated(args: argparse.Namespace, vehicle, controller) -> int:
     )
 
     if args.precision is not None:
-        raise _InputError("--precision", "is not available with --controller")
+        raise OptionError("--precision", "is not available with --controller")
     if args.level == "full" and (args.input != "delta" or args.output != "delta_c2"):
-        raise _InputError("--controller", "B-1 is the delta -> delta_c'' transfer: "
+        raise OptionError("--controller", "B-1 is the delta -> delta_c'' transfer: "
                           "use --input delta --output delta_c2")
 
     def work():
@@ -394,7 +395,7 @@ def _compare(args: argparse.Namespace) -> int:
         try:
             plot_format(args.plot)
         except ValueError as err:
-            raise _InputError("--plot", str(err)) from None
+            raise OptionError("--plot", str(err)) from None
     vehicle = _vehicle(args.vehicle)
     if args.json:
         text = _with_warnings(lambda: _json(compare_json(vehicle)), vehicle.path)
@@ -419,7 +420,7 @@ def _export(args: argparse.Namespace) -> int:
     suffix = {"json": ".json", "mat": ".mat"}.get(args.format, ".py")
     given = Path(args.out).suffix.lower() if args.out else ""
     if args.out and given != suffix:
-        raise _InputError("--out", f"{_shown(args.out)}: the suffix "
+        raise OptionError("--out", f"{_shown(args.out)}: the suffix "
                           f"{given or '(none)'!r} does not match --format "
                           f"{args.format} (write {suffix})")
     controller = None
@@ -467,7 +468,7 @@ def _latex(args: argparse.Namespace) -> int:
     from booster_sym.output.latex import compile_pdf, write_latex
 
     if not 0 <= args.modes <= MAX_MODES:
-        raise _InputError("--modes", f"must be between 0 and {MAX_MODES}")
+        raise OptionError("--modes", f"must be between 0 and {MAX_MODES}")
     tex = write_latex(args.modes, args.out)
     print(_shown(tex))
     if not args.no_pdf:
@@ -494,10 +495,10 @@ def _locus(args: argparse.Namespace) -> int:
     for flag, value in (("--from", args.lo), ("--to", args.hi), ("--json", args.json),
                         ("--controller", args.controller)):
         if value not in (None, False):
-            raise _InputError(flag, "only with --vary")
+            raise OptionError(flag, "only with --vary")
     vehicle = _vehicle(args.vehicle)
     if vehicle.n_modes == 0:
-        raise _InputError("modes", f"{vehicle.path} has no bending modes to add")
+        raise OptionError("modes", f"{vehicle.path} has no bending modes to add")
     steps = _with_warnings(lambda: BoosterModel(vehicle, args.level).locus(),
                            vehicle.path)
     for path in _with_warnings(lambda: write_locus_plots(steps, args.out),
@@ -518,24 +519,24 @@ def _parameter_locus(args: argparse.Namespace) -> int:
 
     for flag, value in (("--from", args.lo), ("--to", args.hi)):
         if value is None:
-            raise _InputError(flag, "needed with --vary")
+            raise OptionError(flag, "needed with --vary")
         if not math.isfinite(value):
-            raise _InputError(flag, f"must be finite, got {value!r}")
+            raise OptionError(flag, f"must be finite, got {value!r}")
     if args.lo == args.hi:
-        raise _InputError("--to", "must differ from --from")
+        raise OptionError("--to", "must differ from --from")
     controller = None
     if args.controller is not None:
         from booster_sym.inputs.controller import find_controller
 
         controller = _with_warnings(lambda: find_controller(args.controller))
     if args.what == "closed-loop" and controller is None:
-        raise _InputError("--what", "closed-loop needs --controller")
+        raise OptionError("--what", "closed-loop needs --controller")
     profile, vehicle = None, None
     from booster_sym.cli.montecarlo import _is_profile
 
     if args.vary == "t":
         if args.vehicle is None or not _is_profile(args.vehicle):
-            raise _InputError("--vary", "t needs a flight profile (a .csv, a TOML "
+            raise OptionError("--vary", "t needs a flight profile (a .csv, a TOML "
                               "with [[rows]] or a shipped profile) as the source")
         from booster_sym.inputs.profile import find_profile
 
@@ -543,7 +544,7 @@ def _parameter_locus(args: argparse.Namespace) -> int:
         lo_t, hi_t = float(profile.times[0]), float(profile.times[-1])
         for flag, value in (("--from", args.lo), ("--to", args.hi)):
             if not lo_t <= value <= hi_t:
-                raise _InputError(flag, f"t = {value:g} is outside the profile "
+                raise OptionError(flag, f"t = {value:g} is outside the profile "
                                   f"({lo_t:g} ... {hi_t:g} s)")
         where = profile.path
     else:
@@ -555,7 +556,7 @@ def _parameter_locus(args: argparse.Namespace) -> int:
                                            and args.vary.startswith("c")):
             from booster_sym._base.text import suggestion as _suggestion
 
-            raise _InputError("--vary", f"unknown parameter {args.vary!r}"
+            raise OptionError("--vary", f"unknown parameter {args.vary!r}"
                               + _suggestion(args.vary, valid, "parameters"))
     try:
         locus = _with_warnings(lambda: parameter_locus(
@@ -563,7 +564,7 @@ def _parameter_locus(args: argparse.Namespace) -> int:
             what=args.what, level=args.level, points=args.points, profile=profile),
             where)
     except (KeyError, IndexError):
-        raise _InputError("--vary", f"unknown parameter {args.vary!r}") from None
+        raise OptionError("--vary", f"unknown parameter {args.vary!r}") from None
     from pathlib import Path
 
     out = Path(args.out)
@@ -602,11 +603,6 @@ def _parameter_locus_text(locus) -> str:
     return "\n".join(lines)
 
 
-class _InputError(Exception):
-    def __init__(self, field: str, message: str):
-        super().__init__(f"{field}: {message}")
-
-
 _OUTPUTS = {"export": ("out", "--out"), "report": ("out", "--out"),
             "locus": ("out", "--out"), "latex": ("out", "--out"),
             "compare": ("plot", "--plot"), "loop": ("out", "--out"),
@@ -626,9 +622,9 @@ def _check_output_path(args: argparse.Namespace) -> None:
     if value is None:
         return
     if value == "":
-        raise _InputError(option, "empty path")
+        raise OptionError(option, "empty path")
     if "\0" in value:
-        raise _InputError(option, f"{_shown(value)}: a path cannot contain a "
+        raise OptionError(option, f"{_shown(value)}: a path cannot contain a "
                           "NUL byte")
 
 
@@ -662,8 +658,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         The exit code: 0 success, 1 a failed check or tool, 2 bad input.
     """
-    from booster_sym.inputs.vehicle import VehicleError
-
     _robust_streams()
     args = build_parser().parse_args(argv)
     _PRINTED.clear()
@@ -706,11 +700,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "cache":
             return _cache(args)
         return _analyze(args)
-    except (VehicleError, _InputError) as err:
+    except InputError as err:  # a file's field, or an option (OptionError)
         print(f"booster-sym: error: {_shown(err)}", file=sys.stderr)
         return EXIT_USAGE
     except (ArithmeticError, ValueError) as err:  # inside the numeric domain
-        # (bad input is a VehicleError, above): a bug of the float64 route,
+        # (bad input is an InputError, above): a bug of the float64 route,
         # e.g. scipy's "array must not contain infs or NaNs", said on one line
         from booster_sym._base.text import one_line as _one_line
 

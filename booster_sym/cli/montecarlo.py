@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from booster_sym.cli import options
+from booster_sym.inputs.validate import OptionError
 
 __all__ = ["add_parser", "montecarlo_text", "run", "summary_markdown",
            "write_outputs"]
@@ -295,7 +296,6 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
         A bad vehicle, profile, controller or dispersion file (exit 2).
     """
     from booster_sym.inputs.dispersion import find_dispersion
-    from booster_sym.inputs.profile import ProfileError
     from booster_sym.studies.montecarlo import MonteCarlo, montecarlo_json
     from booster_sym.studies.montecarlo import run as run_mc
 
@@ -314,7 +314,7 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
         from booster_sym.inputs.vehicle import find_vehicle
 
         if args.step is not None:
-            raise ProfileError("--step", "--step", "only with a flight profile")
+            raise OptionError("--step", "only with a flight profile")
         vehicle = with_warnings(lambda: find_vehicle(args.source))
         controller = with_warnings(lambda: find_controller(args.controller))
         task = MonteCarlo.from_vehicle(vehicle, controller, dispersion, **kw)

@@ -16,6 +16,7 @@ import sys
 import numpy as np
 
 from booster_sym.cli import options
+from booster_sym.inputs.validate import OptionError
 
 __all__ = ["add_parser", "placement_text", "run"]
 
@@ -70,7 +71,6 @@ def add_parser(sub, vehicle_help: str) -> argparse.ArgumentParser:
 
 def _range(text: str | None, option: str, default: tuple[float, float]
            ) -> np.ndarray:
-    from booster_sym.inputs.vehicle import VehicleError
 
     if text is None:
         return np.linspace(default[0], default[1], 41)
@@ -78,16 +78,16 @@ def _range(text: str | None, option: str, default: tuple[float, float]
     try:
         nums = [float(x) for x in parts]
     except ValueError:
-        raise VehicleError(option, option, f"expected A:B or A:B:N, got {text!r}"
+        raise OptionError(option, f"expected A:B or A:B:N, got {text!r}"
                            ) from None
     if len(nums) not in (2, 3) or not all(math.isfinite(x) for x in nums):
-        raise VehicleError(option, option, f"expected A:B or A:B:N, got {text!r}")
+        raise OptionError(option, f"expected A:B or A:B:N, got {text!r}")
     n = 41 if len(nums) == 2 else nums[2]
     if n != int(n) or not 2 <= n <= 401:
-        raise VehicleError(option, option, f"N must be an integer 2 ... 401, got "
+        raise OptionError(option, f"N must be an integer 2 ... 401, got "
                            f"{parts[2]!r}")
     if not nums[0] < nums[1]:
-        raise VehicleError(option, option, "needs A < B")
+        raise OptionError(option, "needs A < B")
     return np.linspace(nums[0], nums[1], int(n))
 
 
@@ -183,7 +183,7 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     lo = max(s.span()[0] for s in shapes[:n]) + abs(args.shift)
     hi = min(s.span()[1] for s in shapes[:n]) - abs(args.shift)
     if not lo < hi:
-        raise VehicleError("--shift", "--shift", "leaves no station inside every "
+        raise OptionError("--shift", "leaves no station inside every "
                            "shape table")
     blend = None
     if args.blend is not None:
@@ -192,7 +192,7 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
         except ValueError:
             blend = ()
         if len(blend) != 2 or not all(lo <= x <= hi for x in blend):
-            raise VehicleError("--blend", "--blend", f"two stations XA,XB within "
+            raise OptionError("--blend", f"two stations XA,XB within "
                                f"{lo:g} ... {hi:g} m, got {args.blend!r}")
     rs = _range(args.rate_stations, "--rate-stations",
                 (0.0, 1.0) if blend else (lo, hi))
@@ -200,10 +200,10 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     for option, arr in (("--integrating-stations", xs),) + (
             () if blend else (("--rate-stations", rs),)):
         if arr[0] < lo - 1e-12 or arr[-1] > hi + 1e-12:
-            raise VehicleError(option, option, f"outside the shape tables ({lo:g} ... "
+            raise OptionError(option, f"outside the shape tables ({lo:g} ... "
                                f"{hi:g} m with the shift)")
     if blend and (rs[0] < 0 or rs[-1] > 1):
-        raise VehicleError("--rate-stations", "--rate-stations", "blend ratios must "
+        raise OptionError("--rate-stations", "blend ratios must "
                            "be in [0, 1]")
     profile = times = None
     if args.profile is not None:
@@ -217,14 +217,14 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
             try:
                 times = [float(x) for x in args.times.split(",")]
             except ValueError:
-                raise VehicleError("--times", "--times", f"expected numbers T1,T2,..."
+                raise OptionError("--times", f"expected numbers T1,T2,..."
                                    f", got {args.times!r}") from None
             lo_t, hi_t = float(profile.times[0]), float(profile.times[-1])
             if not all(math.isfinite(x) and lo_t <= x <= hi_t for x in times):
-                raise VehicleError("--times", "--times", f"within the profile "
+                raise OptionError("--times", f"within the profile "
                                    f"({lo_t:g} ... {hi_t:g} s)")
     elif args.times is not None:
-        raise VehicleError("--times", "--times", "only with --profile")
+        raise OptionError("--times", "only with --profile")
     result = with_warnings(lambda: placement(
         vehicle, shapes, controller, rs, xs, blend=blend, shift=args.shift,
         level=args.level, gain_margin_db=args.gain_margin,

@@ -13,6 +13,7 @@ import argparse
 import math
 
 from booster_sym.cli import options
+from booster_sym.inputs.validate import OptionError
 
 __all__ = ["add_parser", "parse_parameters", "sensitivity_text", "run"]
 
@@ -63,10 +64,18 @@ def parse_parameters(text: str | None) -> list[str] | None:
     -------
     list of str or None
         None where the option was not given (every parameter).
+
+    Raises
+    ------
+    booster_sym.inputs.validate.OptionError
+        The option given with no name in it.
     """
     if text is None:
         return None
-    return [s.strip() for s in text.split(",") if s.strip()]
+    names = [s.strip() for s in text.split(",") if s.strip()]
+    if not names:
+        raise OptionError("--parameters", f"no parameter given in {text!r}")
+    return names
 
 
 def _g(x: float | None, digits: int = 4) -> str:

@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from booster_sym.cli import options
+from booster_sym.inputs.validate import OptionError
 
 __all__ = ["add_parser", "run", "sweep_text", "sweep_csv", "sweep_table",
            "summary_markdown",
@@ -108,10 +109,10 @@ def profile_and_controller(source: str, controller: str | None,
 
     profile = with_warnings(lambda: find_profile(source))
     if step is not None and not (math.isfinite(step) and step > 0):
-        raise ProfileError("--step", "--step", f"must be > 0, got {step!r}")
+        raise OptionError("--step", f"must be > 0, got {step!r}")
     span = float(profile.times[-1] - profile.times[0])
     if step is not None and span / step >= options.MAX_TIMES:
-        raise ProfileError("--step", "--step", f"{step:g} s gives {span / step:.3g} "
+        raise OptionError("--step", f"{step:g} s gives {span / step:.3g} "
                            f"times over the profile's {span:g} s; at most "
                            f"{options.MAX_TIMES}")
     ctrl = with_warnings(lambda: _controller(controller))
@@ -457,21 +458,20 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     """
     import sys
 
-    from booster_sym.inputs.profile import ProfileError
     from booster_sym.studies.sweep import TOLERANCE, sweep, sweep_json
 
     profile, controller = profile_and_controller(args.profile, args.controller,
                                                  args.step, with_warnings)
     tol = TOLERANCE if args.tolerance is None else args.tolerance
     if not (math.isfinite(tol) and tol > 0):
-        raise ProfileError("--tolerance", "--tolerance", f"must be > 0, got {tol!r}")
+        raise OptionError("--tolerance", f"must be > 0, got {tol!r}")
     scale = max(abs(float(profile.times[0])), abs(float(profile.times[-1])), 1.0)
     if tol < 1e-12 * scale:
-        raise ProfileError("--tolerance", "--tolerance", f"{tol:g} s is below the "
+        raise OptionError("--tolerance", f"{tol:g} s is below the "
                            f"resolution of the profile's times (at least "
                            f"{1e-12 * scale:g} s)")
     if args.workers is not None and args.workers < 1:
-        raise ProfileError("--workers", "--workers", f"must be >= 1, got "
+        raise OptionError("--workers", f"must be >= 1, got "
                            f"{args.workers}")
     result = with_warnings(lambda: sweep(
         profile, controller, step=args.step, level=args.level,

@@ -16,7 +16,8 @@ from typing import Any
 
 from booster_sym._base.text import one_line
 
-__all__ = ["InputError", "describe", "number", "numbers", "loads", "read_file"]
+__all__ = ["InputError", "OptionError", "describe", "number", "numbers", "loads",
+           "read_file"]
 
 
 class InputError(ValueError):
@@ -46,6 +47,29 @@ class InputError(ValueError):
     def __str__(self) -> str:
         """Return ``"{file}: {field}: {message}"`` on one line."""
         return one_line(f"{self.file}: {self.field}: {self.message}")
+
+
+class OptionError(InputError):
+    """A command-line option that cannot be used.
+
+    Parameters
+    ----------
+    option : str
+        The option (``"--step"``), named in the message.
+    message : str
+        What is wrong, in one line.
+
+    Notes
+    -----
+    ``str(err)`` is ``"{option}: {message}"`` on one line.
+    """
+
+    def __init__(self, option: str, message: str) -> None:
+        super().__init__(option, option, message)
+
+    def __str__(self) -> str:
+        """Return ``"{option}: {message}"`` on one line."""
+        return one_line(f"{self.field}: {self.message}")
 
 
 def describe(value: Any) -> str:

@@ -77,3 +77,17 @@ def test_a_good_sweep_step_still_runs(capsys) -> None:
     code, out, err = _run(capsys, ["sweep", "greensite", "--step", "50", "--json"])
     assert code == 0, err
     assert '"times"' in out
+
+
+@pytest.mark.parametrize(("argv", "line"), [
+    (["sensitivity", "example", "--parameters", " , "],
+     "booster-sym: error: --parameters: no parameter given in ' , '"),
+    (["placement", "example_shapes", "--controller", "example",
+      "--integrating-stations=5:1"],
+     "booster-sym: error: --integrating-stations: needs A < B"),
+    (["derive", "--modes", "99"], "booster-sym: error: --modes: must be between 0 "
+                                  "and 60"),
+])
+def test_an_option_error_names_the_option_once(capsys, argv, line) -> None:
+    code, out, err = _run(capsys, argv)
+    assert code == 2 and out == "" and err == line + "\n"

@@ -229,9 +229,11 @@ def test_sweep_on_dask_is_the_single_process_sweep(greensite) -> None:
     (("--tolerance", "-1"), "--tolerance"),
 ])
 def test_cli_bad_options_exit_2(capsys, argv, field) -> None:
-    code, out, err = run(capsys, "sweep", "greensite", *argv)
-    assert code == 2 and out == ""
-    assert len(err.strip().splitlines()) == 1 and f": {field}: " in err
+    with pytest.raises(SystemExit) as e:  # refused by the option's own type
+        run(capsys, "sweep", "greensite", *argv)
+    err = capsys.readouterr().err
+    assert e.value.code == 2
+    assert len(err.strip().splitlines()) == 1 and f" {field}: " in err
 
 
 def test_cli_bad_profile_exit_2(tmp_path, capsys) -> None:
