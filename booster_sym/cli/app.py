@@ -550,6 +550,10 @@ def _parameter_locus(args: argparse.Namespace) -> int:
     else:
         vehicle = _vehicle(args.vehicle)
         where = vehicle.path
+        if controller is not None:
+            from booster_sym.inputs.controller import check_with
+
+            check_with(controller, vehicle)
         valid = list(vehicle.values()) + (list(controller_parameters(controller))
                                           if controller is not None else [])
         if args.vary not in valid and not (controller is not None

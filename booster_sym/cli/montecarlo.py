@@ -310,13 +310,14 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
         task = with_warnings(lambda: MonteCarlo.from_profile(
             profile, controller, dispersion, step=args.step, **kw))
     else:
-        from booster_sym.inputs.controller import find_controller
+        from booster_sym.inputs.controller import check_with, find_controller
         from booster_sym.inputs.vehicle import find_vehicle
 
         if args.step is not None:
             raise OptionError("--step", "only with a flight profile")
         vehicle = with_warnings(lambda: find_vehicle(args.source))
         controller = with_warnings(lambda: find_controller(args.controller))
+        check_with(controller, vehicle)
         task = MonteCarlo.from_vehicle(vehicle, controller, dispersion, **kw)
     try:
         result = run_mc(task, args.samples, workers=args.workers,

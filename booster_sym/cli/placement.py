@@ -157,7 +157,7 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
     """
     from pathlib import Path
 
-    from booster_sym.inputs.controller import find_controller
+    from booster_sym.inputs.controller import check_with, find_controller
     from booster_sym.inputs.vehicle import VehicleError, find_vehicle
     from booster_sym.output.plots import write_placement_plot
     from booster_sym.studies.placement import (
@@ -173,6 +173,7 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
         controller = greensite_schedule  # the autopilot scheduled in time
     else:
         controller = with_warnings(lambda: find_controller(args.controller))
+        check_with(controller, vehicle)
     n = len(vehicle.modes)
     if n == 0:
         raise VehicleError(vehicle.path, "modes", "no bending modes to place gyros for")

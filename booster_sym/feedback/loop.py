@@ -33,7 +33,7 @@ from functools import cached_property
 
 import numpy as np
 
-from booster_sym.inputs.controller import UNITY, Controller, Rational
+from booster_sym.inputs.controller import UNITY, Controller, Rational, check_with
 from booster_sym.numeric.model import BoosterModel, as_model
 from booster_sym.numeric.pencil import (
     Expr,
@@ -103,6 +103,7 @@ class Loop:
                          full_io=LOOP_IO)
         self.controller = controller
         if controller.SR_rd is not None:
+            check_with(controller, model.vehicle)
             model = model.with_values({"SR_rd": float(controller.SR_rd)})
         self.model = model
         """The vehicle of the loop (with the controller's SR_rd)."""

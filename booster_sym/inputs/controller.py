@@ -59,7 +59,7 @@ from booster_sym.inputs.vehicle import (
     _suggestion,
 )
 
-__all__ = ["Actuator", "Controller", "ControllerError", "Rational",
+__all__ = ["Actuator", "Controller", "ControllerError", "Rational", "check_with",
            "controller_from_dict", "load_controller", "ACTUATOR_MODELS",
            "builtin_controller", "builtin_controller_names", "controller_toml",
            "find_controller"]
@@ -545,6 +545,40 @@ def controller_from_dict(data: Mapping[str, Any], file: str = "<controller>"
     return Controller(name=_one_line(name), S_oc=S_oc, SR_rd=SR_rd, actuator=actuator,
                       delay=delay, pade_order=order, S_oc_range=rng, path=file,
                       **units)
+
+
+def check_with(controller: Controller, vehicle: Any) -> None:
+    """Refuse a controller whose ``SR_rd`` takes the vehicle out of the domain.
+
+    A controller's ``SR_rd`` replaces the vehicle's, so it is held to the
+    vehicle's numeric domain (:func:`booster_sym.inputs.vehicle.check_domain`:
+    ``SR_rd`` itself and ``SR_rd w``, ``w`` the reference frequency it enters),
+    the refusal naming the controller file and its field ``SR_rd``.
+
+    Parameters
+    ----------
+    controller : Controller
+    vehicle : Vehicle or None
+        The vehicle the loop is closed around (None: nothing to check).
+
+    Raises
+    ------
+    ControllerError
+        The vehicle with the controller's ``SR_rd`` outside the domain.
+    """
+    if controller.SR_rd is None or vehicle is None:
+        return
+    import dataclasses
+
+    from booster_sym.inputs.vehicle import check_domain
+
+    try:
+        check_domain(dataclasses.replace(vehicle, SR_rd=float(controller.SR_rd)),
+                     controller.path)
+    except VehicleError as err:
+        where = "" if err.field == "SR_rd" else f"{err.field}: "
+        raise _err(controller.path, "SR_rd", f"with the vehicle {vehicle.name!r}: "
+                   f"{where}{err.message}") from None
 
 
 def load_controller(path: str | os.PathLike[str]) -> Controller:
