@@ -72,7 +72,11 @@ def number(lo: float = -math.inf, hi: float = math.inf, *, lo_open: bool = False
                 f"must be in {left}{lo:g}, {hi:g}{right}, got {x:g}")
         return x
 
+    left, right = "(" if lo_open else "[", ")" if hi_open else "]"
     parse.__name__ = "number"
+    parse.__doc__ = (f"A finite number in {left}{lo:g}, {hi:g}{right}.\n\n"
+                     "Parameters\n----------\ntext : str\n\n"
+                     "Returns\n-------\nfloat\n")
     return parse
 
 
@@ -101,6 +105,9 @@ def integer(lo: int, hi: int) -> Callable[[str], int]:
         return v
 
     parse.__name__ = "integer"
+    parse.__doc__ = (f"An integer in {lo} ... {hi}.\n\n"
+                     "Parameters\n----------\ntext : str\n\n"
+                     "Returns\n-------\nint\n")
     return parse
 
 
