@@ -67,6 +67,9 @@ class OptionError(InputError):
     def __init__(self, option: str, message: str) -> None:
         super().__init__(option, option, message)
 
+    def __reduce__(self):
+        return (type(self), (self.field, self.message))
+
     def __str__(self) -> str:
         """Return ``"{option}: {message}"`` on one line."""
         return one_line(f"{self.field}: {self.message}")

@@ -91,3 +91,12 @@ def test_a_good_sweep_step_still_runs(capsys) -> None:
 def test_an_option_error_names_the_option_once(capsys, argv, line) -> None:
     code, out, err = _run(capsys, argv)
     assert code == 2 and out == "" and err == line + "\n"
+
+
+def test_an_option_error_pickles() -> None:
+    import pickle
+
+    from booster_sym.inputs.validate import InputError, OptionError
+
+    err = pickle.loads(pickle.dumps(OptionError("--step", "must be > 0")))
+    assert isinstance(err, InputError) and str(err) == "--step: must be > 0"
