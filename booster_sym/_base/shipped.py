@@ -112,8 +112,6 @@ class ShippedKind:
         ``error(file, field, message)``: the exception to raise.
     exts : tuple of str
         The file suffixes of the kind.
-    plural : str, optional
-        The kind in words, plural (default ``what + "s"``).
     """
 
     folder: str
@@ -123,7 +121,6 @@ class ShippedKind:
     parse: Callable[[bytes, str, str], Any]
     error: Callable[[str, str, str], Exception]
     exts: tuple[str, ...] = (".toml",)
-    plural: str = ""
 
     def names(self) -> list[str]:
         """The shipped names, sorted.
@@ -152,14 +149,17 @@ class ShippedKind:
         """
         from booster_sym._base.text import suggestion
 
-        label = self.label.format(name=name)
         names = self.names()
-        found = shipped_bytes(self.folder, name, self.exts) if name in names else None
-        if found is None:
-            raise self.error(label, "<name>", f"no built-in {self.what} {name!r}"
+        if name not in names:
+            raise self.error(self.label.format(name=name), "<name>",
+                             f"no built-in {self.what} {name!r}"
                              + suggestion(str(name), names, "available"))
-        ext, raw = found
-        return self.parse(raw, ext, label)
+        return self._shipped(name)
+
+    def _shipped(self, name: str) -> Any:
+        """The shipped file ``name`` (one of :meth:`names`), parsed."""
+        ext, raw = shipped_bytes(self.folder, name, self.exts)
+        return self.parse(raw, ext, self.label.format(name=name))
 
     def find(self, arg: str) -> Any:
         """A file of the kind, or the shipped one named ``arg``.
@@ -181,8 +181,8 @@ class ShippedKind:
         """
         if is_path(arg, self.exts):
             return self.load(arg)
-        if arg in self.names():
-            return self.builtin(arg)
-        plural = self.plural or self.what + "s"
-        raise self.error(arg, "<file>", f"file not found (built-in {plural}: "
-                         + ", ".join(self.names()) + ")")
+        names = self.names()
+        if arg in names:
+            return self._shipped(arg)
+        raise self.error(arg, "<file>", f"file not found (built-in {self.what}s: "
+                         + ", ".join(names) + ")")

@@ -55,6 +55,8 @@ def number(lo: float = -math.inf, hi: float = math.inf, *, lo_open: bool = False
         ``str -> float``, raising :class:`argparse.ArgumentTypeError` with
         one line.
     """
+    interval = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+
     def parse(text: str) -> float:
         try:
             x = float(text)
@@ -66,15 +68,11 @@ def number(lo: float = -math.inf, hi: float = math.inf, *, lo_open: bool = False
         below = x <= lo if lo_open else x < lo
         above = x >= hi if hi_open else x > hi
         if below or above:
-            left = "(" if lo_open else "["
-            right = ")" if hi_open else "]"
-            raise argparse.ArgumentTypeError(
-                f"must be in {left}{lo:g}, {hi:g}{right}, got {x:g}")
+            raise argparse.ArgumentTypeError(f"must be in {interval}, got {x:g}")
         return x
 
-    left, right = "(" if lo_open else "[", ")" if hi_open else "]"
     parse.__name__ = "number"
-    parse.__doc__ = (f"A finite number in {left}{lo:g}, {hi:g}{right}.\n\n"
+    parse.__doc__ = (f"A finite number in {interval}.\n\n"
                      "Parameters\n----------\ntext : str\n\n"
                      "Returns\n-------\nfloat\n")
     return parse

@@ -90,7 +90,7 @@ def profile_and_controller(source: str, controller: str | None,
         A controller file or shipped name, or ``"greensite"`` (the scheduled
         autopilot, defined for 0 ... 150 s).
     step : float or None
-        ``--step``: > 0.
+        ``--step``: > 0 and finite (:data:`booster_sym.cli.options.positive_seconds`).
     with_warnings : callable
         The CLI's warning printer.
 
@@ -108,8 +108,6 @@ def profile_and_controller(source: str, controller: str | None,
 
 
     profile = with_warnings(lambda: find_profile(source))
-    if step is not None and not (math.isfinite(step) and step > 0):
-        raise OptionError("--step", f"must be > 0, got {step!r}")
     span = float(profile.times[-1] - profile.times[0])
     if step is not None and span / step >= options.MAX_TIMES:
         raise OptionError("--step", f"{step:g} s gives {span / step:.3g} "
@@ -462,17 +460,12 @@ def run(args: argparse.Namespace, with_warnings, emit, to_json) -> int:
 
     profile, controller = profile_and_controller(args.profile, args.controller,
                                                  args.step, with_warnings)
-    tol = TOLERANCE if args.tolerance is None else args.tolerance
-    if not (math.isfinite(tol) and tol > 0):
-        raise OptionError("--tolerance", f"must be > 0, got {tol!r}")
+    tol = TOLERANCE if args.tolerance is None else args.tolerance  # > 0: the parser's
     scale = max(abs(float(profile.times[0])), abs(float(profile.times[-1])), 1.0)
     if tol < 1e-12 * scale:
         raise OptionError("--tolerance", f"{tol:g} s is below the "
                            f"resolution of the profile's times (at least "
                            f"{1e-12 * scale:g} s)")
-    if args.workers is not None and args.workers < 1:
-        raise OptionError("--workers", f"must be >= 1, got "
-                           f"{args.workers}")
     result = with_warnings(lambda: sweep(
         profile, controller, step=args.step, level=args.level,
         gain_margin_db=args.gain_margin, phase_margin_deg=args.phase_margin,
