@@ -42,6 +42,7 @@ VehicleError`): one line naming the file and the field, as for vehicles.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from collections.abc import Mapping, Sequence
@@ -57,6 +58,7 @@ from booster_sym.inputs.vehicle import (
     _describe,
     _one_line,
     _suggestion,
+    check_domain,
 )
 
 __all__ = ["Actuator", "Controller", "ControllerError", "Rational", "check_with",
@@ -568,10 +570,6 @@ def check_with(controller: Controller, vehicle: Any) -> None:
     """
     if controller.SR_rd is None or vehicle is None:
         return
-    import dataclasses
-
-    from booster_sym.inputs.vehicle import check_domain
-
     try:
         check_domain(dataclasses.replace(vehicle, SR_rd=float(controller.SR_rd)),
                      controller.path)
